@@ -40,11 +40,12 @@ export async function allReady(page: Page) {
 }
 
 /**
- * Wait until figure `root` has no engine answer coming (the kit sets aria-busy while a request
- * is in flight or queued) and its data-state has held for one poll interval: a drag on a gizmo
- * or an arcball asks the engine for the new angles first (camera.pick_direction, quatfig.arcball)
- * and only then changes the state, so "not busy" alone can come between the two. Its data-state
- * and data-values are then those of the last input.
+ * Wait until figure `root` has no engine answer coming and its data-state has held for one
+ * poll interval. The kit sets aria-busy while any answer the figure waits for is in flight or
+ * queued: its state's request, and a `k.latest`/`k.ask` call (a gizmo or arcball drag asks the
+ * engine for the new angles before it sets the state; frame.busy counts both, so there is no
+ * idle gap between the two). The hold is a second guard, for input still being dispatched.
+ * Its data-state and data-values are then those of the last input.
  */
 export async function settled(root: Locator) {
   let last: string | null = null;

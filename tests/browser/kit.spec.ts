@@ -5,7 +5,7 @@
 import { readFileSync } from "node:fs";
 import { resolve } from "node:path";
 import { expect, test, type Locator, type Page } from "@playwright/test";
-import { allReady, settledUrl } from "./helpers";
+import { allReady, settled, settledUrl } from "./helpers";
 
 const spec = JSON.parse(readFileSync(resolve(__dirname, "../../widgets/bezier/spec.json"), "utf8"));
 const T_MAX: number = spec.fields.t.range[1];
@@ -68,7 +68,7 @@ test("keyboard: the t slider steps (Shift for big steps), the number field, play
   await expect.poll(async () => (await values(root))?.t).not.toBe(0.501); // t moves
   await page.keyboard.press("Enter");
   await expect(play).toHaveAttribute("aria-pressed", "false");
-  await page.waitForTimeout(300); // the answer to the last frame's state may still land
+  await settled(root); // the answer to the last frame's state may still land
   const paused = await root.getAttribute("data-state");
   await page.waitForTimeout(500);
   expect(await root.getAttribute("data-state")).toBe(paused);

@@ -8,7 +8,7 @@ import { readFileSync } from "node:fs";
 import { resolve } from "node:path";
 import { expect, test, type Page } from "@playwright/test";
 import { encode, loadSpec, type State } from "../../widgets/kit/spec";
-import { allReady, settledUrl } from "./helpers";
+import { allReady, settled, settledUrl } from "./helpers";
 
 const specJson = JSON.parse(readFileSync(resolve(__dirname, "../../widgets/mesh/spec.json"), "utf8"));
 const spec = loadSpec(specJson);
@@ -121,6 +121,44 @@ test("dragging on the sphere gizmo moves the light the engine reports", async ({
   await allReady(page);
   const reopened = (await values(page)).light;
   for (let i = 0; i < 3; i++) expect(reopened[i]).toBeCloseTo(after.light[i], 2);
+});
+
+test("a gizmo drag keeps the figure aria-busy from the pointer move until its state has landed", async ({ page }) => {
+  // The gizmo asks the engine for the angles under the pointer (camera.pick_direction, k.latest)
+  // before it sets the state, which asks the engine again: the figure must be busy through both,
+  // with no idle moment between them, or a test (or a screen reader) reads a stale state.
+  await page.goto("en/mesh/");
+  await allReady(page);
+  const gizmo = mesh(page).getByRole("slider", { name: "Light direction" });
+  await gizmo.scrollIntoViewIfNeeded();
+  const box = (await gizmo.boundingBox())!;
+  await mesh(page).evaluate((root) => {
+    const log: string[] = [];
+    (window as unknown as { busyLog: string[] }).busyLog = log;
+    new MutationObserver((ms) => {
+      for (const m of ms) log.push(m.attributeName === "aria-busy" ? (root.getAttribute("aria-busy") === "true" ? "busy" : "idle") : "state");
+    }).observe(root, { attributes: true, attributeFilter: ["aria-busy", "data-state"] });
+    // after the gizmo's own pointerdown handler, which asks the engine for the picked direction
+    const gizmo = [...root.querySelectorAll("[role=slider]")].find((e) => e.getAttribute("aria-label")?.startsWith("Light direction"))!;
+    gizmo.addEventListener("pointerdown", () => log.push(root.getAttribute("aria-busy") === "true" ? "down:busy" : "down:idle"));
+  });
+  await settled(mesh(page));
+  await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+  await page.mouse.down();
+  await page.mouse.move(box.x + box.width * 0.3, box.y + box.height * 0.7);
+  await page.mouse.up();
+  await settled(mesh(page));
+  const log = await page.evaluate(() => (window as unknown as { busyLog: string[] }).busyLog);
+  // busy from the pointer's first pick on (the handler has just asked the engine), not only once
+  // the state's own request starts; idle only right after a state has landed (the figure may be
+  // idle between two pointer events), and idle at the end
+  expect(log[0]).toBe("busy");
+  expect(log[1]).toBe("down:busy");
+  log.forEach((e, i) => {
+    if (e === "idle") expect(log[i - 1], `event ${i} of ${log.join(" ")}`).toBe("state");
+  });
+  expect(log.filter((e) => e === "state").length).toBeGreaterThan(0);
+  expect(log[log.length - 1]).toBe("idle");
 });
 
 test("a grid size over the engine's cap is refused with the engine's message, keeping the picture", async ({ page }) => {

@@ -42,7 +42,7 @@ export default defineWidget<State, Answer>({
     // A random scene of the current size from the engine; each press takes the next seed.
     let seed = 0;
     k.button("random", (s) =>
-      void call("bvh.scatter", { n: s.centres.length, seed: ++seed }).then((p) => set({ centres: Array.from({ length: p.length / 2 }, (_, i) => [p[2 * i], p[2 * i + 1]]) })),
+      void k.ask("bvh.scatter", { n: s.centres.length, seed: ++seed }).then((p) => set({ centres: Array.from({ length: p.length / 2 }, (_, i) => [p[2 * i], p[2 * i + 1]]) })),
     );
     k.button("add", (s) => set({ centres: [...s.centres, view.pool[s.centres.length % view.pool.length]] }), (s) => s.centres.length < centres.count[1]);
     k.button("remove", (s) => set({ centres: s.centres.slice(0, -1) }), (s) => s.centres.length > centres.count[0]);

@@ -12,7 +12,7 @@ import { orbitScene } from "../kit/orbit";
 import type { Scene } from "../kit/scene3d";
 import { loadSpec } from "../kit/spec";
 import { defineWidget } from "../kit/widget";
-import { call, latest, type Result } from "../runtime/engine";
+import { call, type Result } from "../runtime/engine";
 import specJson from "./spec.json";
 import strings from "./strings.json";
 
@@ -45,7 +45,7 @@ export default defineWidget<State, Answer>({
     const presetRows = (src: string, dst: string) => (dst !== "custom" && last ? rowsOf(last.preset_rows[src][dst]) : {});
     k.select("src", (v) => set({ src: v, ...presetRows(v, k.state.value.dst) }));
     k.select("dst", (v) => set({ dst: v, ...presetRows(k.state.value.src, v) }));
-    const assign = latest("handedness.assign_axis", (r) => set({ ...rowsOf(r), dst: "custom" }), (e) => k.frame.showError(e.message));
+    const assign = k.latest("handedness.assign_axis", (r) => set({ ...rowsOf(r), dst: "custom" }));
     for (const [f, target] of [["tx", "x"], ["ty", "y"], ["tz", "z"]] as const) k.select(f, (v) => assign({ mapping: mapping(k.state.value), target, source: v as Axis }));
     for (const f of ["vx", "vy", "vz"] as const) k.number(f);
     k.segmented("axis");

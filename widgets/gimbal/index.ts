@@ -98,7 +98,7 @@ export default defineWidget<State, Answer>({
           set({ yaw: v.yaw - dx * view.orbit.dragRadiansPerPixel, pitch: clamp(v.pitch + dy * view.orbit.dragRadiansPerPixel, [-p, p]) }, { input: true });
         } else turnRing(mode, dx * view.ringDegPerPixel);
       };
-      call("gimbal.pick_ring", { angles_deg: [s0.a, s0.b, s0.c], convention: s0.convention as never, x: px, y: py, yaw: s0.yaw, pitch: s0.pitch, distance: s0.distance }).then(
+      k.ask("gimbal.pick_ring", { angles_deg: [s0.a, s0.b, s0.c], convention: s0.convention as never, x: px, y: py, yaw: s0.yaw, pitch: s0.pitch, distance: s0.distance }).then(
         (hit) => {
           mode = hit.ring >= 0 ? hit.ring : "orbit";
           if (hit.ring >= 0) {

@@ -11,7 +11,7 @@ import { createScene3D, type Scene } from "../kit/scene3d";
 import { loadSpec, type PointsField } from "../kit/spec";
 import { pointsAttr } from "../kit/svg2d";
 import { defineWidget } from "../kit/widget";
-import { call, latest, type NDArray, type Result } from "../runtime/engine";
+import { call, type NDArray, type Result } from "../runtime/engine";
 import specJson from "./spec.json";
 import strings from "./strings.json";
 
@@ -58,7 +58,7 @@ export default defineWidget<State, Answer>({
     k.slider("s");
     k.play((s, dt) => ({ s: s.s + dt * view.playSpeed > 1 ? 0 : s.s + dt * view.playSpeed }));
     for (const m of METHODS) k.checkbox(m);
-    const insert = latest("interp.keyframe_insert", (r) => set({ keys: Array.from({ length: r.keys.length / 4 }, (_, i) => round4(r.keys.subarray(4 * i, 4 * i + 4))), times: Array.from(r.times, (t) => [t]), key: r.index }, { input: true }), (e) => k.frame.showError(e.message));
+    const insert = k.latest("interp.keyframe_insert", (r) => set({ keys: Array.from({ length: r.keys.length / 4 }, (_, i) => round4(r.keys.subarray(4 * i, 4 * i + 4))), times: Array.from(r.times, (t) => [t]), key: r.index }, { input: true }));
     k.button("add", (s) => insert({ keys: s.keys, times: s.times.map((t) => t[0]), index: sel(s) }), (s) => s.keys.length < keysField.count[1]);
     k.button("remove", (s) => set({ keys: s.keys.filter((_, i) => i !== sel(s)), times: s.times.filter((_, i) => i !== sel(s)), key: Math.max(0, sel(s) - 1) }, { input: true }), (s) => s.keys.length > keysField.count[0]);
     // Moving a key swaps its orientation with its neighbour's; the times stay where they are.
@@ -101,10 +101,10 @@ export default defineWidget<State, Answer>({
         const p = new DOMPoint(e.clientX, e.clientY).matrixTransform(arc!.getScreenCTM()!.inverse());
         return [p.x / kv.rim, -p.y / kv.rim]; // the rim at radius 1, y up (a layout conversion)
       };
-      const turn = latest("quatfig.arcball", (r) => {
+      const turn = k.latest("quatfig.arcball", (r) => {
         const s = k.state.value;
         set({ keys: s.keys.map((q, j) => (j === sel(s) ? round4(r.q) : q)) }, { input: true });
-      }, (e) => k.frame.showError(e.message));
+      });
       const ball = { yaw: kv.yaw, pitch: kv.pitch };
       arc.addEventListener("pointerdown", (ev) => {
         ev.preventDefault();

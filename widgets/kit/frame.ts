@@ -20,6 +20,12 @@ export interface Frame {
   saveState(state: string): void;
   /** The link's state was refused: drop it from the URL; the figure continues as if opened without it. */
   forgetLink(): void;
+  /**
+   * One more (`true`) or one fewer (`false`) engine answer this figure waits for: its state's
+   * request and any `k.latest` channel's (a gizmo drag asks the engine for angles before it sets
+   * them). `aria-busy="true"` while the count is above 0: assistive tech holds the summary, tests wait.
+   */
+  busy(on: boolean): void;
   /** Show an engine error ("Input rejected: ..."); the widget keeps its last good state. null clears. */
   showError(message: string | null): void;
   /** Show a sentence beside the figure as it is (no prefix); `data-error` gets `detail`. */
@@ -115,6 +121,7 @@ export function createFrame(root: HTMLElement, name: string, index: number, labe
   });
 
   let summaryTimer = 0;
+  let waiting = 0;
   const frame: Frame = {
     root,
     body,
@@ -144,6 +151,11 @@ export function createFrame(root: HTMLElement, name: string, index: number, labe
         params.delete(id);
         writeQuery(params);
       }
+    },
+    busy(on) {
+      waiting = Math.max(0, waiting + (on ? 1 : -1));
+      if (waiting) root.setAttribute("aria-busy", "true");
+      else root.removeAttribute("aria-busy");
     },
     showError(message) {
       if (message === null) {

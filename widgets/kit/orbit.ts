@@ -9,7 +9,6 @@ import { directionControl, type DirectionAnswer, type DirectionControl } from ".
 import { createScene3D, orbitControls, type OrbitOptions, type Scene3D } from "./scene3d";
 import type { NumberField, State } from "./spec";
 import type { Kit } from "./widget";
-import { latest } from "../runtime/engine";
 
 type OrbitState = State & { yaw: number; pitch: number; distance: number };
 
@@ -58,10 +57,9 @@ export function directionGizmo<S extends OrbitState>(
   },
 ): DirectionControl {
   const get = (s: S, f: keyof S & string) => s[f] as number;
-  const pick = latest(
+  const pick = k.latest(
     "camera.pick_direction",
     (a) => k.state.set({ [o.az]: o.degrees ? a.azimuth_deg : a.azimuth, [o.el]: o.degrees ? a.elevation_deg : a.elevation } as Partial<S>, { input: true }),
-    (e) => k.frame.showError(e.message),
   );
   return directionControl({
     label: o.label,

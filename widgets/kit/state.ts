@@ -70,8 +70,8 @@ export function figureState<S extends State, R>(o: StateOptions<S, R>): FigureSt
   let generation = 0;
   let lastInput = 0;
   function run(s: S) {
+    if (!inFlight) frame.busy(true); // an answer is coming (until the last queued one lands)
     inFlight = true;
-    frame.root.setAttribute("aria-busy", "true"); // an answer is coming: assistive tech and tests wait
 
     const gen = ++generation;
     o.compute(s).then(
@@ -116,12 +116,14 @@ export function figureState<S extends State, R>(o: StateOptions<S, R>): FigureSt
         changed();
       },
     ).finally(() => {
-      inFlight = false;
       if (queued) {
         const next = queued;
         queued = null;
         run(next);
-      } else frame.root.removeAttribute("aria-busy");
+      } else {
+        inFlight = false;
+        frame.busy(false);
+      }
     });
   }
   function request() {

@@ -5,6 +5,7 @@
 //   export default defineWidget<State, Answer>({ spec, strings,
 //     compute: (s) => call("bezier.figure", { points: s.points, t: s.t }),
 //     build(k) { k.slider("t"); const fig = k.svg2d(...); return { draw(res, s) { ... } }; } });
+import { call, latest, type Args, type EngineFn, type Result } from "../runtime/engine";
 import { button, checkbox, numberField, playPause, segmented, select, slider, type Control } from "./controls";
 import { publish } from "./figures";
 import { createFrame, type Frame } from "./frame";
@@ -42,6 +43,14 @@ export interface Kit<S extends State> {
   group(key: string, fill: () => void): HTMLFieldSetElement;
   svg2d(o: { viewBox: [number, number, number, number]; className: string; label: string }): Svg2D;
   plot(o: PlotOptions): LinePlot;
+  /**
+   * An engine channel where only the latest request counts (drags on a gizmo or arcball that ask
+   * the engine before they set the state): its answers go to `onResult`, its errors to the error
+   * line, and the figure is `aria-busy` while it waits, as for its own state's requests.
+   */
+  latest<F extends EngineFn>(fn: F, onResult: (v: Result<F>) => void): (args: Args<F>) => void;
+  /** A one-off engine call outside the state (a button's random scene, the ring under the pointer at a drag's start); the figure is `aria-busy` until it answers. */
+  ask<F extends EngineFn>(fn: F, args: Args<F>): Promise<Result<F>>;
 }
 
 export interface WidgetDescription<S extends State, R> {
@@ -128,6 +137,11 @@ export function defineWidget<S extends State, R>(d: WidgetDescription<S, R>): Wi
           set.append(legend, ...tools.splice(0));
           tools.push(...outside, set);
           return set;
+        },
+        latest: (fn, onResult) => latest(fn, onResult, (e) => frame.showError(e.message), frame.busy),
+        ask: (fn, args) => {
+          frame.busy(true);
+          return (call as (f: typeof fn, a: typeof args) => Promise<Result<typeof fn>>)(fn, args).finally(() => frame.busy(false));
         },
         svg2d: (o) => {
           const s = svg2d(o);

@@ -11,7 +11,7 @@ import type { Scene } from "../kit/scene3d";
 import { loadSpec } from "../kit/spec";
 import { tex } from "../kit/tex";
 import { defineWidget } from "../kit/widget";
-import { call, latest, type Result } from "../runtime/engine";
+import { call, type Result } from "../runtime/engine";
 import specJson from "./spec.json";
 import strings from "./strings.json";
 
@@ -44,7 +44,7 @@ export default defineWidget<State, Answer>({
       valueText: (a) => k.t("axisValue", { az: Math.round(a.azimuth_deg), el: Math.round(a.elevation_deg) }),
     });
     // v on the kit's direction piece: the engine turns v to the picked direction, or by a step, keeping its length.
-    const turnV = latest("quatfig.turn_vector", (r) => set({ vx: r.v[0], vy: r.v[1], vz: r.v[2] }, { input: true }), (e) => k.frame.showError(e.message));
+    const turnV = k.latest("quatfig.turn_vector", (r) => set({ vx: r.v[0], vy: r.v[1], vz: r.v[2] }, { input: true }));
     const vOf = () => {
       const s = k.state.value;
       return { v: [s.vx, s.vy, s.vz], yaw: s.yaw, pitch: s.pitch };

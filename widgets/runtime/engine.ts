@@ -267,12 +267,15 @@ export async function call<F extends EngineFn>(fn: F, ...rest: Rest<F>): Promise
 /**
  * A channel where only the latest request counts (for drags): while one call is in
  * flight, newer requests replace each other, and answers to superseded requests are dropped.
+ * `busy(true)` when a request starts from idle, `busy(false)` when the last one has landed
+ * (a figure passes its frame's counter: `k.latest` in the kit).
  */
-export function latest<F extends EngineFn>(fn: F, onResult: (v: Result<F>) => void, onError: (e: Error) => void) {
+export function latest<F extends EngineFn>(fn: F, onResult: (v: Result<F>) => void, onError: (e: Error) => void, busy?: (on: boolean) => void) {
   let inFlight = false;
   let queued: Args<F> | null = null;
   let generation = 0;
   const run = (args: Args<F>) => {
+    if (!inFlight) busy?.(true);
     inFlight = true;
     const gen = ++generation;
     (call as (fn: F, args: Args<F>) => Promise<Result<F>>)(fn, args)
@@ -283,11 +286,13 @@ export function latest<F extends EngineFn>(fn: F, onResult: (v: Result<F>) => vo
         if (gen === generation && queued === null) onError(e);
       })
       .finally(() => {
-        inFlight = false;
         if (queued) {
           const next = queued;
           queued = null;
           run(next);
+        } else {
+          inFlight = false;
+          busy?.(false);
         }
       });
   };
