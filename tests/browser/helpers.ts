@@ -1,7 +1,7 @@
 // Shared helpers of the browser suite.
 import { readFileSync } from "node:fs";
 import { resolve } from "node:path";
-import { expect, type Locator, type Page } from "@playwright/test";
+import { expect, test, type Locator, type Page } from "@playwright/test";
 import { BASE } from "./playwright.config";
 
 /** Every page of the book, Chinese then English, in the order of mkdocs.yml's nav (the one list
@@ -116,3 +116,48 @@ export const alone = (page: Page, which: number | string) =>
       document.head.append(style);
     }
   }, which);
+
+/**
+ * The visual goldens of one figure, each shot `alone()`: live on the desktop and the phone, light
+ * and dark, in Chinese (English on the desktop in light only: the figure's strings; its layout is
+ * the Chinese one's), and the static fallback without JavaScript. Golden names:
+ * `<chapter>-<lang>-<widget>-<device>-<scheme>.png` and `<chapter>-zh-<widget>-<device>-fallback.png`.
+ * `figures`: how many figures the page must draw; `check`: runs before each live shot (e.g. that the
+ * figure opened paused, in its default state).
+ */
+export function goldens(o: {
+  chapter: string;
+  widget: string;
+  figures?: number;
+  check?: (page: Page, root: Locator, lang: "zh" | "en") => Promise<void>;
+}) {
+  const root = (page: Page) => page.locator(`[data-widget="${o.widget}"]`).first();
+  for (const [device, options] of Object.entries(GOLDEN_DEVICES)) {
+    for (const scheme of ["light", "dark"] as const) {
+      test.describe(`${o.widget} goldens ${device}, ${scheme}`, () => {
+        test.use({ ...options, colorScheme: scheme });
+        for (const [lang, path] of [["zh", `${o.chapter}/`], ["en", `en/${o.chapter}/`]] as const) {
+          if (lang === "en" && (device !== "desktop" || scheme !== "light")) continue;
+          test(`live ${o.widget} of /${path}`, async ({ page }) => {
+            await page.goto(path);
+            const n = await allDrawn(page);
+            if (o.figures !== undefined) expect(n).toBe(o.figures);
+            await alone(page, o.widget);
+            await o.check?.(page, root(page), lang);
+            await expect(root(page)).toHaveScreenshot(`${o.chapter}-${lang}-${o.widget}-${device}-${scheme}.png`);
+          });
+        }
+      });
+    }
+    test.describe(`${o.widget} goldens ${device}, without JavaScript`, () => {
+      test.use({ ...options, isMobile: false, javaScriptEnabled: false });
+      test(`static ${o.widget} fallback of /${o.chapter}/`, async ({ page }) => {
+        await page.goto(`${o.chapter}/`);
+        await page.evaluate(() => document.fonts.ready.then(() => undefined));
+        await alone(page, o.widget);
+        await expect(root(page).locator(".cj-fallback")).toBeVisible();
+        await expect(root(page)).toHaveScreenshot(`${o.chapter}-zh-${o.widget}-${device}-fallback.png`);
+      });
+    });
+  }
+}

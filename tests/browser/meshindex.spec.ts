@@ -7,7 +7,7 @@
 import { expect, test, type Locator, type Page } from "@playwright/test";
 import { readFileSync } from "node:fs";
 import { resolve } from "node:path";
-import { allDrawn, allReady, alone, GOLDEN_DEVICES, settled, settledUrl } from "./helpers";
+import { allReady, goldens, settled, settledUrl } from "./helpers";
 
 const spec = JSON.parse(readFileSync(resolve(__dirname, "../../widgets/meshindex/spec.json"), "utf8"));
 const view = spec.view;
@@ -125,30 +125,5 @@ test("the deep link restores the step, size and winding", async ({ page }) => {
   expect(await values(fig(page))).toEqual(v);
 });
 
-// --- goldens (the chapter's standard set, configured as quadtree.spec.ts configures its own) ------
-for (const [device, options] of Object.entries(GOLDEN_DEVICES)) {
-  for (const scheme of ["light", "dark"] as const) {
-    test.describe(`meshindex goldens ${device}, ${scheme}`, () => {
-      test.use({ ...options, colorScheme: scheme });
-      for (const [lang, path] of Object.entries({ zh: "mesh/", en: "en/mesh/" })) {
-        if (lang === "en" && (device !== "desktop" || scheme !== "light")) continue;
-        test(`live meshindex of /${path}`, async ({ page }) => {
-          await page.goto(path);
-          await allDrawn(page);
-          await alone(page, "meshindex");
-          await expect(fig(page)).toHaveScreenshot(`mesh-${lang}-meshindex-${device}-${scheme}.png`);
-        });
-      }
-    });
-  }
-  test.describe(`meshindex goldens ${device}, without JavaScript`, () => {
-    test.use({ ...options, isMobile: false, javaScriptEnabled: false });
-    test("static meshindex fallback of /mesh/", async ({ page }) => {
-      await page.goto("mesh/");
-      await page.evaluate(() => document.fonts.ready.then(() => undefined));
-      await alone(page, "meshindex");
-      await expect(fig(page).locator(".cj-fallback")).toBeVisible();
-      await expect(fig(page)).toHaveScreenshot(`mesh-zh-meshindex-${device}-fallback.png`);
-    });
-  });
-}
+// --- goldens (helpers.ts goldens(): desktop and phone, light and dark, zh and en, the fallback) ---
+goldens({ chapter: "mesh", widget: "meshindex" });
