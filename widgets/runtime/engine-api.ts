@@ -234,6 +234,53 @@ export interface BspPainterStats {
   primitive_tests: number;
 }
 
+/** :func:`explorer`'s answer: buffers to draw, the tree's boxes, the ray's path and its counts. (casteljau.spatial.bvh3d.Explorer3D) */
+export interface Bvh3dExplorer3D {
+  positions: NDArray;
+  normals: NDArray;
+  uvs: NDArray;
+  indices_rest: NDArray;
+  indices_tested: NDArray;
+  indices_hit: NDArray;
+  box_lines: NDArray;
+  visited_lines: NDArray;
+  ray_line: NDArray;
+  hit_points: NDArray;
+  view: Bvh3dView;
+  visited: NDArray;
+  tested: NDArray;
+  shown: NDArray;
+  triangle_count: number;
+  n_nodes: number;
+  n_leaves: number;
+  depth_max: number;
+  shown_count: number;
+  visited_shown: number;
+  hit: boolean;
+  hit_index: number;
+  hit_t: number;
+  hit_point: NDArray;
+  nodes_visited: number;
+  bounds_tests: number;
+  primitive_tests: number;
+  brute_force_tests: number;
+  sah_cost: number;
+}
+
+export interface Bvh3dLabel {
+  text: string;
+  x: number;
+  y: number;
+  visible: boolean;
+}
+
+export interface Bvh3dView {
+  view_proj_gl: NDArray;
+  max_pitch: number;
+  light: NDArray;
+  labels: Bvh3dLabel[];
+}
+
 /** A flattened BVH (see the module docstring for the layout). (casteljau.spatial.bvh.BVH) */
 export interface BvhBVH {
   kind: "triangles" | "boxes";
@@ -325,6 +372,12 @@ export interface CameraOrbit {
   max_pitch: number;
   screen: NDArray;
   visible: NDArray;
+}
+
+/** Result of :func:`pick_ray`. (casteljau.raster.camera.Ray) */
+export interface CameraRay {
+  origin: NDArray;
+  direction: NDArray;
 }
 
 export interface DualquatFigMesh {
@@ -2051,6 +2104,11 @@ export interface EngineCalls {
     args: { n: number; seed?: number; decimals?: number };
     result: NDArray;
   };
+  /** casteljau.spatial.bvh3d:explorer(origin, direction, mesh?, method?, leaf_size?, depth?, cursor?, yaw?, pitch?, distance?) */
+  "bvh3d.explorer": {
+    args: { origin: number[]; direction: number[]; mesh?: "wave" | "sphere" | "torus"; method?: "sah" | "median"; leaf_size?: number; depth?: number; cursor?: number[]; yaw?: number; pitch?: number; distance?: number };
+    result: Bvh3dExplorer3D;
+  };
   /** casteljau.spatial.geometry:frustum_planes(matrix) */
   "geometry.frustum_planes": {
     args: { matrix: number[][] };
@@ -2175,6 +2233,11 @@ export interface EngineCalls {
   "camera.pick_direction": {
     args: { x: number; y: number; yaw?: number; pitch?: number };
     result: CameraDirection;
+  };
+  /** casteljau.raster.camera:pick_ray(x, y, yaw, pitch, distance, target?, fovy?, aspect?) */
+  "camera.pick_ray": {
+    args: { x: number; y: number; yaw: number; pitch: number; distance: number; target?: number[]; fovy?: number; aspect?: number };
+    result: CameraRay;
   };
   /** casteljau.raster.pipeline:rasterize(positions, colors?, width?, height?, sample_positions?, shading?, background?) */
   "pipeline.rasterize": {

@@ -37,11 +37,13 @@ __all__ = [
     "MIN_FOVY",
     "Direction",
     "Orbit",
+    "Ray",
     "direction",
     "look_at",
     "orbit",
     "perspective",
     "pick_direction",
+    "pick_ray",
 ]
 
 # What the page may call, through casteljau.registry (as "camera.<function>").
@@ -49,6 +51,7 @@ __browser__ = [
     "orbit",
     "direction",
     "pick_direction",
+    "pick_ray",
 ]
 
 #: Largest |pitch| accepted by :func:`orbit` (radians): 89.9 degrees.
@@ -93,6 +96,13 @@ class Orbit(TypedDict):
     max_pitch: float  # the pitch limit, for the page's orbit controller
     screen: NDArray  # (N, 2) float64: `points` in viewport units, (0, 0) top-left, y down
     visible: NDArray  # (N,) bool: in front of the camera and between the clip planes
+
+
+class Ray(TypedDict):
+    """Result of :func:`pick_ray`."""
+
+    origin: NDArray  # (3,) float64: the orbit camera's eye
+    direction: NDArray  # (3,) float64 unit vector, world space
 
 
 class Direction(TypedDict):
@@ -331,3 +341,36 @@ def pick_direction(
     local = np.array([x, y, math.sqrt(1.0 - r * r)]) if r <= 1.0 else np.array([x / r, y / r, 0.0])
     d = _orbit_rotation(yaw, pitch).T @ local
     return _direction_result(d / np.linalg.norm(d), 0.0, yaw, pitch)
+
+
+@checked
+def pick_ray(
+    x: Annotated[float, Range(-1.0, 1.0)],
+    y: Annotated[float, Range(-1.0, 1.0)],
+    yaw: Angle,
+    pitch: Pitch,
+    distance: Distance,
+    target: Coord3 = _ORIGIN,
+    fovy: Fovy = 0.8,
+    aspect: Aspect = 1.0,
+) -> Ray:
+    """The ray from the :func:`orbit` camera's eye through the point ``(x, y)`` of the picture.
+
+    ``(x, y)``: normalized device coordinates, x right, y up, both in [-1, 1] (the canvas's left
+    and right, bottom and top edges). With ``h = tan(fovy / 2)`` the view-space direction is
+    ``(x h aspect, y h, -1)``, the inverse of :func:`perspective` for a point at any depth; the
+    world direction is ``R^T`` of it (R the view's rotation), normalized. Every point
+    ``origin + t direction`` (t > near) projects back to ``(x, y)`` under the same camera.
+
+    Examples
+    --------
+    >>> from casteljau.raster import camera
+    >>> r = camera.pick_ray(0.0, 0.0, 0.0, 0.0, 5.0)  # the centre of the picture: towards the target
+    >>> r["origin"].tolist(), r["direction"].round(12).tolist()
+    ([5.0, 0.0, 0.0], [-1.0, 0.0, 0.0])
+    """
+    eye = target + distance * _sphere(yaw, pitch)
+    h = math.tan(fovy / 2.0)
+    local = np.array([x * h * aspect, y * h, -1.0])
+    d = _orbit_rotation(yaw, pitch).T @ local
+    return {"origin": eye, "direction": d / np.linalg.norm(d)}
