@@ -26,7 +26,7 @@ def render(ctx: Any) -> str:
     p = res["hit_point"]
     hit = (ctx.t("hit", i=res["hit_index"], t=f"{res['hit_t']:.3f}", x=f"{p[0]:.3f}", y=f"{p[1]:.3f}", z=f"{p[2]:.3f}")
            if res["hit"] else ctx.t("miss"))
-    counts = ctx.t("counts", v=res["nodes_visited"], b=res["bounds_tests"], p=res["primitive_tests"], f=res["brute_force_tests"])
+    counts = ctx.t("counts", v=res["nodes_visited"], b=res["bounds_tests"], p=res["primitive_tests"], f=res["brute_force_tests"], hit=hit)
     return (f'<figure class="cj-fallback">{ref.kit3d.image(ctx, ref)}'
-            f'<p class="cj-bvh3d-stats">{html.escape(stats)}</p><p class="cj-bvh3d-stats">{html.escape(counts + " " + hit)}</p>'
+            f'<p class="cj-bvh3d-stats">{html.escape(stats)}</p><p class="cj-bvh3d-stats">{html.escape(counts)}</p>'
             f'<figcaption class="cj-hint">{html.escape(ctx.t("fallback.note"))}</figcaption></figure>')

@@ -83,7 +83,7 @@ export default defineWidget<State, Answer>({
         scene.draw({ width: W, height: H, clear: gl.clear, view_proj: res.view.view_proj_gl, light: res.view.light, meshes, lines,
           points, labels });
         stats.textContent = k.t("stats", { f: res.triangle_count, n: res.n_nodes, dmax: res.depth_max, d: s.depth, s: res.shown_count, vs: res.visited_shown });
-        counts.textContent = `${k.t("counts", { v: res.nodes_visited, b: res.bounds_tests, p: res.primitive_tests, f: res.brute_force_tests })} ${hitText(res)}`;
+        counts.textContent = k.t("counts", { v: res.nodes_visited, b: res.bounds_tests, p: res.primitive_tests, f: res.brute_force_tests, hit: hitText(res) });
       },
       summary(res, s) {
         const indices = (a: ArrayLike<number | boolean>) => Array.from(a).flatMap((v, i) => (v ? [i] : []));

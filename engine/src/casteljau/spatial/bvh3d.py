@@ -22,6 +22,7 @@ Conventions:
 
 from __future__ import annotations
 
+import functools
 from typing import Annotated, Literal, TypedDict
 
 import numpy as np
@@ -86,6 +87,15 @@ def mesh_triangles(name: str) -> np.ndarray:
         p, n, t = torus(2, 0.34, 0.14, 24, 12)
         return _outward(p[t], n[t].mean(axis=1))
     raise ValueError(f"mesh: expected one of {', '.join(MESHES)}, got {name!r}")
+
+
+@functools.lru_cache(maxsize=16)
+def _tree(mesh: str, method: str, leaf_size: int) -> tuple[np.ndarray, B.BVH]:
+    """The mesh's triangles (read-only) and their BVH, kept for the next call: an orbit, a new cursor or a new ray
+    reuses the tree (both are immutable, so the entry stays a pure function of its arguments)."""
+    tri = mesh_triangles(mesh)
+    tri.setflags(write=False)
+    return tri, B.build(triangles=tri, method=method, leaf_size=leaf_size)
 
 
 def _box_lines(lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
@@ -183,8 +193,7 @@ def explorer(
     if not length > 1e-9:
         raise ValueError("direction: must be a non-zero vector")
     d = d / length
-    tri = mesh_triangles(mesh)
-    tree = B.build(triangles=tri, method=method, leaf_size=leaf_size)
+    tri, tree = _tree(mesh, method, leaf_size)
     visits: list[tuple[np.ndarray, np.ndarray]] = []
     hits = g.page_hits(B._intersect(tree, o[None], d[None], False, np.inf, g.QUERY_TESTS, visits))
     visited = np.zeros(tree.n_nodes, dtype=bool)
