@@ -246,7 +246,7 @@ export interface Bvh3dExplorer3D {
   visited_lines: NDArray;
   ray_line: NDArray;
   hit_points: NDArray;
-  view: Bvh3dView;
+  view: QuatfigView;
   visited: NDArray;
   tested: NDArray;
   shown: NDArray;
@@ -265,20 +265,6 @@ export interface Bvh3dExplorer3D {
   primitive_tests: number;
   brute_force_tests: number;
   sah_cost: number;
-}
-
-export interface Bvh3dLabel {
-  text: string;
-  x: number;
-  y: number;
-  visible: boolean;
-}
-
-export interface Bvh3dView {
-  view_proj_gl: NDArray;
-  max_pitch: number;
-  light: NDArray;
-  labels: Bvh3dLabel[];
 }
 
 /** A flattened BVH (see the module docstring for the layout). (casteljau.spatial.bvh.BVH) */

@@ -28,6 +28,7 @@ from typing import Annotated, Literal, TypedDict
 import numpy as np
 
 from casteljau.api import ArrayLike, NDArray, Range, Shape, checked
+from casteljau.rotation.quatfig import Label, View  # the 3D figures' view answer (labels: here the cursor)
 from casteljau.spatial import bvh as B
 from casteljau.spatial import geometry as g
 
@@ -102,20 +103,6 @@ def _box_lines(lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
     """``(24 n, 3)`` float32: the 12 edges of each box ``lo[i], hi[i]`` as consecutive point pairs."""
     corners = np.where(_CORNER_BITS[None].astype(bool), hi[:, None, :], lo[:, None, :])  # (n, 8, 3)
     return corners[:, _EDGES.ravel()].reshape(-1, 3).astype(np.float32)
-
-
-class Label(TypedDict):
-    text: str
-    x: float  #: canvas pixels from the left
-    y: float  #: canvas pixels from the top
-    visible: bool
-
-
-class View(TypedDict):
-    view_proj_gl: NDArray  #: (16,) float32, column-major
-    max_pitch: float
-    light: NDArray  #: (3,) unit direction towards the light
-    labels: list[Label]  #: the cursor, at its canvas pixel
 
 
 class Explorer3D(TypedDict):
