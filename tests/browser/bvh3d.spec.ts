@@ -8,7 +8,7 @@
 import { readFileSync } from "node:fs";
 import { resolve } from "node:path";
 import { expect, test, type Locator, type Page } from "@playwright/test";
-import { allDrawn, allReady, alone, GOLDEN_DEVICES, settled, settledUrl } from "./helpers";
+import { allReady, goldens, settled, settledUrl } from "./helpers";
 import { matchesReference } from "./reference";
 
 const spec = JSON.parse(readFileSync(resolve(__dirname, "../../widgets/bvh3d/spec.json"), "utf8"));
@@ -159,31 +159,4 @@ test("bvh3d: a linked state is drawn as its reference; a link with a zero direct
 });
 
 // --- goldens -----------------------------------------------------------------------------------
-for (const [device, options] of Object.entries(GOLDEN_DEVICES)) {
-  for (const scheme of ["light", "dark"] as const) {
-    test.describe(`bvh3d goldens ${device}, ${scheme}`, () => {
-      test.use({ ...options, colorScheme: scheme });
-      for (const [lang, path] of Object.entries({ zh: "spatial/", en: "en/spatial/" })) {
-        // English: desktop light only (the figure's strings; the layout is the same as zh's).
-        if (lang === "en" && (device !== "desktop" || scheme !== "light")) continue;
-        test(`live bvh3d figure of /${path}`, async ({ page }) => {
-          test.setTimeout(120_000);
-          await page.goto(path);
-          await allDrawn(page);
-          await alone(page, "bvh3d");
-          await expect(fig(page)).toHaveScreenshot(`spatial-${lang}-bvh3d-${device}-${scheme}.png`);
-        });
-      }
-    });
-  }
-  test.describe(`bvh3d goldens ${device}, without JavaScript`, () => {
-    test.use({ ...options, isMobile: false, javaScriptEnabled: false });
-    test("static fallback of the bvh3d figure", async ({ page }) => {
-      await page.goto("spatial/");
-      await page.evaluate(() => document.fonts.ready.then(() => undefined));
-      await alone(page, "bvh3d");
-      await expect(fig(page).locator(".cj-fallback")).toBeVisible();
-      await expect(fig(page)).toHaveScreenshot(`spatial-zh-bvh3d-${device}-fallback.png`);
-    });
-  });
-}
+goldens({ chapter: "spatial", widget: "bvh3d", timeout: 120_000 });

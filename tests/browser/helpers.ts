@@ -130,6 +130,8 @@ export function goldens(o: {
   widget: string;
   figures?: number;
   check?: (page: Page, root: Locator, lang: "zh" | "en") => Promise<void>;
+  /** The live shot's test timeout in ms, for pages whose figures boot slowly. */
+  timeout?: number;
 }) {
   const root = (page: Page) => page.locator(`[data-widget="${o.widget}"]`).first();
   for (const [device, options] of Object.entries(GOLDEN_DEVICES)) {
@@ -139,6 +141,7 @@ export function goldens(o: {
         for (const [lang, path] of [["zh", `${o.chapter}/`], ["en", `en/${o.chapter}/`]] as const) {
           if (lang === "en" && (device !== "desktop" || scheme !== "light")) continue;
           test(`live ${o.widget} of /${path}`, async ({ page }) => {
+            if (o.timeout) test.setTimeout(o.timeout);
             await page.goto(path);
             const n = await allDrawn(page);
             if (o.figures !== undefined) expect(n).toBe(o.figures);

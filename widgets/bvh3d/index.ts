@@ -7,7 +7,7 @@ import { orbitScene } from "../kit/orbit";
 import type { Scene } from "../kit/scene3d";
 import { loadSpec, quantize } from "../kit/spec";
 import { defineWidget } from "../kit/widget";
-import { call, latest, type Result } from "../runtime/engine";
+import { call, type Result } from "../runtime/engine";
 import specJson from "./spec.json";
 import strings from "./strings.json";
 
@@ -36,10 +36,9 @@ export default defineWidget<State, Answer>({
     k.slider("cx");
     k.slider("cy");
     // The ray through the cursor, from the camera as it is now (the engine unprojects the point).
-    const pick = latest(
+    const pick = k.latest(
       "camera.pick_ray",
       (r) => k.state.set({ ray: quantize(spec.fields.ray, [Array.from(r.origin), Array.from(r.direction)]) as number[][] }, { input: true }),
-      (e) => k.frame.showError(e.message),
     );
     const cast = (s: State) => pick({ x: s.cx, y: s.cy, yaw: s.yaw, pitch: s.pitch, distance: s.distance, fovy: view.fovy, aspect: W / H });
     k.button("cast", cast);
