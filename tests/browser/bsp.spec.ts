@@ -4,7 +4,7 @@
 // good state kept, deep-link round trip; goldens (default state; light and dark; 1280 px and 390 px
 // phone; static fallback without JavaScript), configured as quadtree.spec.ts configures its own.
 import { expect, test, type Locator, type Page } from "@playwright/test";
-import { allDrawn, allReady, alone, GOLDEN_DEVICES, settled, settledUrl } from "./helpers";
+import { allReady, goldens, settled, settledUrl } from "./helpers";
 import { readFileSync } from "node:fs";
 import { resolve } from "node:path";
 
@@ -172,30 +172,5 @@ test("a wall shrunk to a point is refused and the last good state kept; the keyb
   console.log("bsp input-to-DOM ms", JSON.stringify({ n: drawn.length, median: drawn[Math.floor(drawn.length / 2)], all: drawn.map((x) => Math.round(x)) }));
 });
 
-// --- goldens (the chapter's standard set, configured as quadtree.spec.ts configures its own) ------
-for (const [device, options] of Object.entries(GOLDEN_DEVICES)) {
-  for (const scheme of ["light", "dark"] as const) {
-    test.describe(`bsp goldens ${device}, ${scheme}`, () => {
-      test.use({ ...options, colorScheme: scheme });
-      for (const [lang, path] of Object.entries({ zh: "spatial/", en: "en/spatial/" })) {
-        if (lang === "en" && (device !== "desktop" || scheme !== "light")) continue;
-        test(`live bsp of /${path}`, async ({ page }) => {
-          await page.goto(path);
-          expect(await allDrawn(page)).toBe(4); // bvh2d, quadtree, bsp, scenegraph
-          await alone(page, "bsp");
-          await expect(fig(page)).toHaveScreenshot(`spatial-${lang}-bsp-${device}-${scheme}.png`);
-        });
-      }
-    });
-  }
-  test.describe(`bsp goldens ${device}, without JavaScript`, () => {
-    test.use({ ...options, isMobile: false, javaScriptEnabled: false });
-    test("static bsp fallback of /spatial/", async ({ page }) => {
-      await page.goto("spatial/");
-      await page.evaluate(() => document.fonts.ready.then(() => undefined));
-      await alone(page, "bsp");
-      await expect(fig(page).locator(".cj-fallback")).toBeVisible();
-      await expect(fig(page)).toHaveScreenshot(`spatial-zh-bsp-${device}-fallback.png`);
-    });
-  });
-}
+// --- goldens (helpers.ts goldens()) ---------------------------------------------------------------
+goldens({ chapter: "spatial", widget: "bsp" });

@@ -122,13 +122,13 @@ export const alone = (page: Page, which: number | string) =>
  * and dark, in Chinese (English on the desktop in light only: the figure's strings; its layout is
  * the Chinese one's), and the static fallback without JavaScript. Golden names:
  * `<chapter>-<lang>-<widget>-<device>-<scheme>.png` and `<chapter>-zh-<widget>-<device>-fallback.png`.
- * `figures`: how many figures the page must draw; `check`: runs before each live shot (e.g. that the
- * figure opened paused, in its default state).
+ * Every figure of the page must be drawn first: as many as its Markdown source places
+ * (`data-widget=` in docs/<chapter>.md or .en.md). `check` runs before each live shot (e.g. that
+ * the figure opened paused, in its default state).
  */
 export function goldens(o: {
   chapter: string;
   widget: string;
-  figures?: number;
   check?: (page: Page, root: Locator, lang: "zh" | "en") => Promise<void>;
   /** The live shot's test timeout in ms, for pages whose figures boot slowly. */
   timeout?: number;
@@ -143,8 +143,8 @@ export function goldens(o: {
           test(`live ${o.widget} of /${path}`, async ({ page }) => {
             if (o.timeout) test.setTimeout(o.timeout);
             await page.goto(path);
-            const n = await allDrawn(page);
-            if (o.figures !== undefined) expect(n).toBe(o.figures);
+            const md = readFileSync(resolve(__dirname, `../../docs/${o.chapter}${lang === "en" ? ".en" : ""}.md`), "utf8");
+            expect(await allDrawn(page)).toBe(md.match(/data-widget="/g)?.length ?? 0);
             await alone(page, o.widget);
             await o.check?.(page, root(page), lang);
             await expect(root(page)).toHaveScreenshot(`${o.chapter}-${lang}-${o.widget}-${device}-${scheme}.png`);

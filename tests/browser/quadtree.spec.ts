@@ -4,7 +4,7 @@
 // the last good state kept, deep-link round trip, input-to-DOM latency logged; goldens (default
 // state; light and dark; 1280 px and 390 px phone; static fallback without JavaScript).
 import { expect, test, type Locator, type Page } from "@playwright/test";
-import { allDrawn, allReady, alone, GOLDEN_DEVICES, settled, settledUrl } from "./helpers";
+import { allReady, goldens, settled, settledUrl } from "./helpers";
 import { readFileSync } from "node:fs";
 import { resolve } from "node:path";
 
@@ -177,31 +177,4 @@ test("a box pushed out of the world is refused and the last good state kept; key
 });
 
 // --- goldens (the chapter's standard set, configured as spatial.spec.ts configures bvh2d's) ------
-const INDEX = 1; // the quadtree is the page's second figure
-
-for (const [device, options] of Object.entries(GOLDEN_DEVICES)) {
-  for (const scheme of ["light", "dark"] as const) {
-    test.describe(`quadtree goldens ${device}, ${scheme}`, () => {
-      test.use({ ...options, colorScheme: scheme });
-      for (const [lang, path] of Object.entries({ zh: "spatial/", en: "en/spatial/" })) {
-        if (lang === "en" && (device !== "desktop" || scheme !== "light")) continue;
-        test(`live quadtree of /${path}`, async ({ page }) => {
-          await page.goto(path);
-          expect(await allDrawn(page)).toBe(4); // bvh2d, quadtree, bsp, scenegraph
-          await alone(page, INDEX);
-          await expect(fig(page)).toHaveScreenshot(`spatial-${lang}-quadtree-${device}-${scheme}.png`);
-        });
-      }
-    });
-  }
-  test.describe(`quadtree goldens ${device}, without JavaScript`, () => {
-    test.use({ ...options, isMobile: false, javaScriptEnabled: false });
-    test("static quadtree fallback of /spatial/", async ({ page }) => {
-      await page.goto("spatial/");
-      await page.evaluate(() => document.fonts.ready.then(() => undefined));
-      await alone(page, INDEX);
-      await expect(fig(page).locator(".cj-fallback")).toBeVisible();
-      await expect(fig(page)).toHaveScreenshot(`spatial-zh-quadtree-${device}-fallback.png`);
-    });
-  });
-}
+goldens({ chapter: "spatial", widget: "quadtree" });

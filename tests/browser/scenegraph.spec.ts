@@ -5,7 +5,7 @@
 // link opens the default state, the deep link round trip; goldens (default state, paused at day 0;
 // light and dark; 1280 px and 390 px phone; static fallback without JavaScript).
 import { expect, test, type Locator, type Page } from "@playwright/test";
-import { allDrawn, allReady, alone, GOLDEN_DEVICES, settled, settledUrl } from "./helpers";
+import { allReady, goldens, settled, settledUrl } from "./helpers";
 import { readFileSync } from "node:fs";
 import { resolve } from "node:path";
 
@@ -177,31 +177,12 @@ test("a day the engine refuses keeps the last good state; the deep link restores
 
 // --- goldens (the chapter's standard set, configured as spatial.spec.ts configures bvh2d's) ------
 // The figure starts paused at day 0 (its default state); it is shot alone (helpers.ts alone()).
-for (const [device, options] of Object.entries(GOLDEN_DEVICES)) {
-  for (const scheme of ["light", "dark"] as const) {
-    test.describe(`scenegraph goldens ${device}, ${scheme}`, () => {
-      test.use({ ...options, colorScheme: scheme });
-      for (const [lang, path] of Object.entries({ zh: "spatial/", en: "en/spatial/" })) {
-        if (lang === "en" && (device !== "desktop" || scheme !== "light")) continue;
-        test(`live scenegraph of /${path}`, async ({ page }) => {
-          await page.goto(path);
-          await allDrawn(page);
-          await alone(page, "scenegraph");
-          await expect(fig(page).getByRole("button", { name: lang === "zh" ? "播放" : "Play" })).toHaveAttribute("aria-pressed", "false");
-          await expect(fig(page)).toHaveAttribute("data-state", "0~0,-18~90~6");
-          await expect(fig(page)).toHaveScreenshot(`spatial-${lang}-scenegraph-${device}-${scheme}.png`);
-        });
-      }
-    });
-  }
-  test.describe(`scenegraph goldens ${device}, without JavaScript`, () => {
-    test.use({ ...options, isMobile: false, javaScriptEnabled: false });
-    test("static scenegraph fallback of /spatial/", async ({ page }) => {
-      await page.goto("spatial/");
-      await page.evaluate(() => document.fonts.ready.then(() => undefined));
-      await alone(page, "scenegraph");
-      await expect(fig(page).locator(".cj-fallback")).toBeVisible();
-      await expect(fig(page)).toHaveScreenshot(`spatial-zh-scenegraph-${device}-fallback.png`);
-    });
-  });
-}
+goldens({
+  chapter: "spatial",
+  widget: "scenegraph",
+  // opened paused, in the default state
+  check: async (_page, root, lang) => {
+    await expect(root.getByRole("button", { name: lang === "zh" ? "播放" : "Play" })).toHaveAttribute("aria-pressed", "false");
+    await expect(root).toHaveAttribute("data-state", "0~0,-18~90~6");
+  },
+});

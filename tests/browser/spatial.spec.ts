@@ -4,7 +4,7 @@
 // goldens (default state; light and dark; 1280 px and 390 px phone; static fallback without
 // JavaScript), configured as visual.spec.ts configures the Bezier ones.
 import { expect, test, type Locator, type Page } from "@playwright/test";
-import { allDrawn, allReady, alone, GOLDEN_DEVICES, settledUrl } from "./helpers";
+import { allReady, goldens, settledUrl } from "./helpers";
 import { readFileSync } from "node:fs";
 import { resolve } from "node:path";
 
@@ -168,30 +168,4 @@ test("a coincident ray is refused and the last good state kept; boxes and the ra
 
 // --- goldens -----------------------------------------------------------------------------------
 // The figure is shot alone (helpers.ts alone(), as visual.spec.ts shoots the Bezier figures).
-for (const [device, options] of Object.entries(GOLDEN_DEVICES)) {
-  for (const scheme of ["light", "dark"] as const) {
-    test.describe(`goldens ${device}, ${scheme}`, () => {
-      test.use({ ...options, colorScheme: scheme });
-      for (const [lang, path] of Object.entries({ zh: "spatial/", en: "en/spatial/" })) {
-        // English: desktop light only (the figure's strings; the layout is the same as zh's).
-        if (lang === "en" && (device !== "desktop" || scheme !== "light")) continue;
-        test(`live figure of /${path}`, async ({ page }) => {
-          await page.goto(path);
-          expect(await allDrawn(page)).toBe(5); // the 2D BVH, 3D BVH, quadtree, BSP and scene-graph figures
-          await alone(page, "bvh2d");
-          await expect(fig(page)).toHaveScreenshot(`spatial-${lang}-bvh2d-${device}-${scheme}.png`);
-        });
-      }
-    });
-  }
-  test.describe(`goldens ${device}, without JavaScript`, () => {
-    test.use({ ...options, isMobile: false, javaScriptEnabled: false });
-    test("static fallback of /spatial/", async ({ page }) => {
-      await page.goto("spatial/");
-      await page.evaluate(() => document.fonts.ready.then(() => undefined));
-      await alone(page, "bvh2d");
-      await expect(fig(page).locator(".cj-fallback")).toBeVisible();
-      await expect(fig(page)).toHaveScreenshot(`spatial-zh-bvh2d-${device}-fallback.png`);
-    });
-  });
-}
+goldens({ chapter: "spatial", widget: "bvh2d" });
