@@ -44,6 +44,15 @@ export interface AalabLabLoupe {
   sample_count: number;
 }
 
+/** Error and flicker over the frames: ``rmse`` (F,) of frames 0..F-1 against each frame's ground (casteljau.raster.aalab.Motion) */
+export interface AalabMotion {
+  frames: NDArray;
+  rmse: NDArray;
+  flicker_frames: NDArray;
+  flicker: NDArray;
+  moves: boolean;
+}
+
 /** One pixel's samples and resolve taps, in pixels from the middle pixel's top-left corner of a (casteljau.raster.aalab.PatternView) */
 export interface AalabPatternView {
   color: NDArray;
@@ -2160,6 +2169,11 @@ export interface EngineCalls {
   "aalab.split": {
     args: { size?: number; split?: number };
     result: AalabSplitView;
+  };
+  /** casteljau.raster.aalab:motion(scene?, mode?, size?) */
+  "aalab.motion": {
+    args: { scene?: "siemens_star" | "thin_edges" | "rotating" | "mesh" | "random"; mode?: "none" | "ssaa_2x2" | "ssaa_4x4" | "ssaa_rgss4" | "fsaa2_box" | "fsaa2_tent" | "fsaa4_tent" | "msaa2" | "msaa4" | "msaa8" | "csaa8" | "csaa16" | "quincunx" | "cfaa4_narrow" | "cfaa4_wide" | "mlaa" | "fxaa" | "taa" | "txaa2" | "txaa4" | "mfaa"; size?: number };
+    result: AalabMotion;
   };
   /** casteljau.raster.camera:orbit(yaw, pitch, distance, target?, fovy?, aspect?, near?, far?, points?, viewport?) */
   "camera.orbit": {

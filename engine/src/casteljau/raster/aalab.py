@@ -32,14 +32,19 @@ from casteljau.raster import pipeline as raster
 from casteljau.raster.aa.table import Mode
 from casteljau.raster.pipeline import Scene
 
-__all__ = ["ERROR_SCALE", "LUMA", "SCORE_FRAME", "error_rgba", "errors", "frame", "loupe", "pattern", "rgba8", "score", "split"]
+__all__ = [
+    "ERROR_SCALE", "LUMA", "MOTION_FRAMES", "SCORE_FRAME", "error_rgba", "errors", "flicker_steps", "frame", "loupe",
+    "motion", "pattern", "rgba8", "score", "split",
+]  # fmt: skip
 
-__browser__ = ["frame", "loupe", "pattern", "errors", "score", "split"]
+__browser__ = ["frame", "loupe", "pattern", "errors", "score", "split", "motion"]
 
 #: Rec. 601 luma weights of the error map.
 LUMA = np.array([0.299, 0.587, 0.114])
 #: Luma error drawn at full colour in :func:`error_rgba`.
 ERROR_SCALE = 0.5
+#: Frames :func:`motion` measures (the lab's frame field runs over 0..15).
+MOTION_FRAMES = 16
 #: The frame :func:`score` measures by default: the eighth, so temporal modes have 7 frames of history.
 SCORE_FRAME = 7
 
@@ -98,7 +103,9 @@ class LabFrame(TypedDict):
 
 
 def _frame_cost(scene: str, mode: str, size: int, frame: int, **_: object) -> float:
-    return aa.frame_cost(mode, scene, size, size) * (frame + 2 if aa.lookup(mode).temporal else 1)
+    """One frame's work, or for a temporal mode the frames of its sequence not yet rendered
+    (:func:`casteljau.raster.aa.frames_to_render`: a player stepping forward asks for one)."""
+    return aa.frame_cost(mode, scene, size, size) * aa.frames_to_render(scene, mode, size, size, frame)
 
 
 @cost(_frame_cost, reduce="size, frame")
@@ -405,4 +412,95 @@ def score(scene: Scene = "siemens_star", mode: Mode = "msaa4", size: Annotated[i
         "samples": info.samples,
         "shading_per_pixel": float(info.shading_per_pixel),
         "bytes_per_pixel": float(info.bytes_per_pixel),
+    }
+
+
+def flicker_steps(frames: Any, truths: Any) -> np.ndarray:
+    """Flicker of each frame after the first, (F - 1,): the mean over pixels of
+    ``|(Y_k - Y_(k-1)) - (T_k - T_(k-1))|``, the frame-to-frame change of the image's luma ``Y``
+    (:data:`LUMA`) that the ground truth's luma ``T`` does not also make. A still scene rendered
+    the same way each frame scores 0; so does the truth itself (by definition); a jittered or
+    alternating pattern over still edges scores the change it adds. ``truths`` is (F, H, W, 3), or
+    (1, H, W, 3) for a still scene (then ``T_k - T_(k-1) = 0``).
+
+    Examples
+    --------
+    One pixel that blinks 0, 1, 0 over a still truth of 1/2 changes by 1 each frame:
+
+    >>> f = np.array([0.0, 1.0, 0.0]).reshape(3, 1, 1, 1) * np.ones(3)
+    >>> flicker_steps(f, np.full((1, 1, 1, 3), 0.5)).round(12).tolist()
+    [1.0, 1.0]
+    >>> flicker_steps(f, f).tolist()
+    [0.0, 0.0]
+    """
+    y = np.asarray(frames, dtype=np.float64) @ LUMA
+    t = np.asarray(truths, dtype=np.float64) @ LUMA
+    dt = np.diff(t, axis=0) if len(t) > 1 else np.zeros((1,) + t.shape[1:])
+    return np.abs(np.diff(y, axis=0) - dt).mean(axis=(1, 2))
+
+
+def _moves(scene: str) -> bool:
+    """Whether the scene changes with its time (only then has each frame its own truth)."""
+    return not np.array_equal(raster.scene(scene, 16, 16, 0.0).xy, raster.scene(scene, 16, 16, 1.0).xy)
+
+
+@functools.lru_cache(maxsize=4)
+def _motion_truths(scene: str, size: int) -> np.ndarray:
+    """The ground truth of each of the :data:`MOTION_FRAMES` frames (one for a still scene), read-only."""
+    times = range(MOTION_FRAMES) if _moves(scene) else range(1)
+    out = np.stack([quality.ground_truth(raster.scene(scene, size, size, float(t)), size, size)[0] for t in times])
+    out.flags.writeable = False
+    return out
+
+
+class Motion(TypedDict):
+    """Error and flicker over the frames: ``rmse`` (F,) of frames 0..F-1 against each frame's ground
+    truth, ``flicker`` (F - 1,) of frames 1..F-1 (:func:`flicker_steps`), their ``frames`` (F,) and
+    ``flicker_frames`` (F - 1,) numbers, and whether the scene ``moves``."""
+
+    frames: NDArray
+    rmse: NDArray
+    flicker_frames: NDArray
+    flicker: NDArray
+    moves: bool
+
+
+def _motion_cost(scene: str, mode: str, size: int, **_: object) -> float:
+    truths = MOTION_FRAMES if _moves(scene) else 1
+    per_truth = quality.TRUTH_OVERHEAD[scene] + quality.TRUTH_COST[scene] * size * size
+    return MOTION_FRAMES * (aa.frame_cost(mode, scene, size, size) + quality.METRIC_COST * size * size) + truths * per_truth
+
+
+@cost(_motion_cost, reduce="size")
+def motion(scene: Scene = "rotating", mode: Mode = "taa", size: Annotated[int, Range(16, 48)] = 40) -> Motion:
+    """Browser entry: the error and the flicker of ``mode`` on ``scene`` over :data:`MOTION_FRAMES`
+    frames at ``size`` x ``size`` (smaller than the lab's frame: 16 ground truths of the turning fan
+    at 256 x 256 would not fit one call's budget).
+
+    The frames are :func:`casteljau.raster.aa.render_sequence`'s (single-frame modes: each frame on
+    its own), the RMSE is :func:`casteljau.raster.quality.rmse` of the float32 frame against frame
+    k's 16 x 16 ground truth, the flicker :func:`flicker_steps`.
+
+    Examples
+    --------
+    >>> m = motion("siemens_star", "msaa4", 16)
+    >>> m["frames"].shape, m["flicker"].tolist() == [0.0] * 15, m["moves"]
+    ((16,), True, False)
+    >>> t = motion("siemens_star", "taa", 16)
+    >>> bool(t["rmse"][15] < t["rmse"][0]), bool(t["flicker"].min() > 0)
+    (True, True)
+    """
+    check_choice("scene", scene, raster.SCENES)
+    info = aa.lookup(mode)
+    size = check_int("size", size, lo=16, hi=48)
+    seq = aa.render_sequence(lambda n: raster.scene(scene, size, size, float(n)), info.name, size, size, MOTION_FRAMES)
+    seq = seq.astype(np.float32).astype(np.float64)
+    truths = _motion_truths(scene, size)
+    rmse = [quality.rmse(seq[k], truths[k if len(truths) > 1 else 0]) for k in range(MOTION_FRAMES)]
+    return {
+        "frames": np.arange(MOTION_FRAMES),
+        "rmse": np.array(rmse),
+        "flicker_frames": np.arange(1, MOTION_FRAMES),
+        "flicker": flicker_steps(seq, truths),
+        "moves": len(truths) > 1,
     }

@@ -9,6 +9,7 @@ under Pyodide 0.27.7 (Node.js), the worst scene of each class, with a 20 % margi
 
 from __future__ import annotations
 
+import collections
 import dataclasses
 import functools
 import typing
@@ -19,7 +20,7 @@ import numpy as np
 from casteljau._validate import check_choice, check_int
 from casteljau.api import NDArray, Range, cost
 from casteljau.raster import pipeline as raster
-from casteljau.raster.aa.renderers import MAX_FRAMES, render_mode, render_sequence
+from casteljau.raster.aa.renderers import MAX_FRAMES, render_mode, render_sequence, temporal_step
 from casteljau.raster.aa.table import MODE_INFO, Mode, ModeInfo, frame_pattern, lookup
 from casteljau.raster.aa.temporal import frame_jitter, jittered
 
@@ -28,6 +29,7 @@ __all__ = [
     "MAX_LAB_SIZE",
     "PIXEL_COST",
     "frame_cost",
+    "frames_to_render",
     "loupe",
     "mode_info",
     "modes",
@@ -91,10 +93,54 @@ def frame_cost(mode: str, scene: str, width: int, height: int) -> float:
     return FRAME_OVERHEAD[scene] + float(per) * width * height
 
 
-def _frames_rendered(mode: str, frame: int) -> int:
-    """Frames :func:`render` renders for ``frame``: temporal modes run frames 0..frame and then
-    frame ``frame`` once more for its shading count."""
-    return frame + 2 if lookup(mode).temporal else 1
+def frames_to_render(scene: str, mode: str, width: int, height: int, frame: int) -> int:
+    """Frames :func:`render` renders for ``frame``: 1 for single-frame modes; for temporal modes the
+    frames after the last one of the same sequence already kept (:func:`_sequence`), so a player
+    stepping forward, or back to a frame it has seen, asks for one frame's work or none.
+
+    Examples
+    --------
+    >>> frames_to_render("siemens_star", "msaa4", 16, 16, 9)
+    1
+    >>> frames_to_render("thin_edges", "taa", 20, 20, 3)  # a sequence not rendered yet: frames 0..3
+    4
+    >>> _ = render("thin_edges", "taa", 20, 20, 3)
+    >>> frames_to_render("thin_edges", "taa", 20, 20, 3), frames_to_render("thin_edges", "taa", 20, 20, 5)
+    (0, 2)
+    """
+    info = lookup(mode)
+    if not info.temporal:
+        return 1
+    kept = _SEQUENCES.get((scene, info.name, width, height))
+    return max(0, frame + 1 - (len(kept[0]) if kept else 0))
+
+
+#: Sequences of temporal modes kept by :func:`_sequence`: (scene, mode, width, height) -> the
+#: frames' images so far and the history state after the last one.
+_SEQUENCES: collections.OrderedDict[tuple[str, str, int, int], tuple[list[tuple[np.ndarray, float]], list[np.ndarray | None]]] = (
+    collections.OrderedDict()
+)
+#: How many sequences :data:`_SEQUENCES` keeps (the lab shows and compares two modes).
+KEPT_SEQUENCES = 4
+
+
+def _sequence(scene: str, mode: str, width: int, height: int, frame: int) -> tuple[np.ndarray, float]:
+    """Frame ``frame`` of a temporal mode's sequence (validated arguments): the float32 image
+    (read-only) and its shading count. The frames rendered so far are kept with the history state
+    :func:`casteljau.raster.aa.temporal_step` passes on, so frame n + 1 after frame n costs one
+    frame; the images equal :func:`casteljau.raster.aa.render_sequence`'s."""
+    key = (scene, mode, width, height)
+    frames, state = _SEQUENCES.pop(key, ([], [None]))
+    _SEQUENCES[key] = (frames, state)
+    while len(_SEQUENCES) > KEPT_SEQUENCES:
+        _SEQUENCES.popitem(last=False)
+    while len(frames) <= frame:
+        n = len(frames)
+        img, state[0], inv = temporal_step(raster.scene(scene, width, height, float(n)), mode, width, height, n, state[0])
+        out = img.astype(np.float32)
+        out.flags.writeable = False
+        frames.append((out, inv))
+    return frames[frame]
 
 
 def _field_types() -> dict[str, Any]:
@@ -191,7 +237,7 @@ def _lab_scene(scene: str, width: int, height: int):
 
 
 def _render_cost(scene: str, mode: str, width: int, height: int, frame: int, **_: object) -> float:
-    return _frames_rendered(mode, frame) * frame_cost(mode, scene, width, height)
+    return frames_to_render(scene, mode, width, height, frame) * frame_cost(mode, scene, width, height)
 
 
 @cost(_render_cost, reduce="width, height, frame")
@@ -219,16 +265,12 @@ def _rendered(scene: str, mode: str, width: int, height: int, frame: int) -> tup
     """The float32 frame (read-only) and shading count of :func:`render`, for validated arguments.
 
     Cached: a page asks for the same frame again for each loupe position and for the error map."""
-    fn = lambda n: raster.scene(scene, width, height, float(n))  # noqa: E731
     if lookup(mode).temporal:
-        img = render_sequence(fn, mode, width, height, frame + 1)[-1]
-        inv = render_mode(fn(frame), mode, width, height, frame=frame).shading_invocations
-    else:
-        res = render_mode(fn(frame), mode, width, height)
-        img, inv = res.image, res.shading_invocations
-    out = img.astype(np.float32)
+        return _sequence(scene, mode, width, height, frame)
+    res = render_mode(raster.scene(scene, width, height, float(frame)), mode, width, height)
+    out = res.image.astype(np.float32)
     out.flags.writeable = False
-    return out, inv
+    return out, res.shading_invocations
 
 
 def _frames_cost(scene: str, mode: str, width: int, height: int, frames: int, **_: object) -> float:

@@ -33,6 +33,7 @@ __all__ = [
     "FrameResult",
     "render_mode",
     "render_sequence",
+    "temporal_step",
     "tent_down",
     "tent_taps",
 ]
@@ -256,25 +257,51 @@ def render_sequence(
     info = lookup(mode)
     frames = check_int("frames", frames, lo=1, hi=MAX_FRAMES)
     out = []
-    hist = None
-    prev_raw = None
+    state = None
     for n in range(frames):
-        tris = scene_fn(n)
-        res = render_mode(tris, mode, width, height, frame=n, background=background)
-        if not info.temporal:
-            out.append(res.image)
-            continue
-        assert res.motion is not None
-        if info.history == "pair":
-            if prev_raw is None:
-                img = res.image
-            else:
-                rep = reproject(prev_raw, res.motion)
-                img = temporal_blend(res.image, rep, alpha=0.5, clamp=True)
-            prev_raw = res.image
-        else:
-            img = res.image if hist is None else temporal_blend(res.image, reproject(hist, res.motion), alpha=alpha)
-            hist = img
+        img, state, _ = temporal_step(scene_fn(n), mode, width, height, n, state, alpha=alpha, background=background)
         out.append(img)
     return np.stack(out)
 
+
+def temporal_step(
+    tris: raster.Triangles,
+    mode: str,
+    width: int,
+    height: int,
+    frame: int,
+    state: np.ndarray | None,
+    *,
+    alpha: float = 0.1,
+    background: Any = (0, 0, 0),
+) -> tuple[np.ndarray, np.ndarray | None, float]:
+    """Frame ``frame`` of a sequence from the previous frame's ``state``: returns the frame's image
+    (H, W, 3), the state the next frame needs and the frame's measured shading invocations per pixel.
+
+    The state is the history a temporal mode carries (float64 (H, W, 3), ``None`` before frame 0):
+    TAA and TXAA the blended output of the previous frame, MFAA the previous frame's raw resolve
+    (see :func:`render_sequence`, which is this step applied for n = 0, 1, ...). Single-frame modes
+    carry no state. A pure function: the caller keeps the state (a player renders frame n + 1 from
+    frame n's state: one frame's work per step instead of n + 1).
+
+    Examples
+    --------
+    Stepping a static half-plane with TAA gives :func:`render_sequence`'s frames exactly:
+
+    >>> q = [[[-20, -20], [8.5, -20], [8.5, 36]], [[-20, -20], [8.5, 36], [-20, 36]]]
+    >>> tris = raster.make_triangles(q, np.ones((2, 3)))
+    >>> img0, st, _ = temporal_step(tris, "taa", 16, 16, 0, None)
+    >>> img1, st, inv = temporal_step(tris, "taa", 16, 16, 1, st)
+    >>> bool(np.array_equal(img1, render_sequence(lambda n: tris, "taa", 16, 16, 2)[1]))
+    True
+    """
+    info = lookup(mode)
+    res = render_mode(tris, mode, width, height, frame=frame, background=background)
+    if not info.temporal:
+        return res.image, None, res.shading_invocations
+    assert res.motion is not None
+    if info.history == "pair":
+        img = res.image if state is None else temporal_blend(res.image, reproject(state, res.motion), alpha=0.5, clamp=True)
+        return img, res.image, res.shading_invocations
+    img = res.image if state is None else temporal_blend(res.image, reproject(state, res.motion), alpha=alpha)
+    return img, img, res.shading_invocations
