@@ -254,7 +254,7 @@ def render_sequence(
     >>> [round(float(v), 3) for v in seq[::3, 0, 8, 0]]
     [0.0, 0.181, 0.222, 0.343, 0.34, 0.429]
     """
-    info = lookup(mode)
+    lookup(mode)  # validates the mode before any frame
     frames = check_int("frames", frames, lo=1, hi=MAX_FRAMES)
     out = []
     state = None
