@@ -128,16 +128,32 @@ export const reducedMotion = () => window.matchMedia?.("(prefers-reduced-motion:
 /**
  * Play/pause: calls onFrame(seconds since the last frame) on every animation frame while
  * playing. Starts paused; `autoplay` is ignored when the reader prefers reduced motion.
+ * With `watch` (the figure's root), playing is suspended while that element is out of the
+ * viewport or the page is hidden (the button stays "pause"; `data-suspended="true"` on it
+ * says so) and resumes when it is back.
  */
-export function playPause(o: { onFrame: (dt: number) => void; autoplay?: boolean }): Control<boolean> & { playing(): boolean; dispose(): void } {
+export function playPause(o: { onFrame: (dt: number) => void; autoplay?: boolean; watch?: Element }): Control<boolean> & { playing(): boolean; dispose(): void } {
   const b = el("button", { type: "button", "aria-pressed": "false", class: "cj-play" }, kt("play"));
   let raf = 0;
   let last = 0;
+  let inView = !o.watch;
   const tick = (now: number) => {
     const dt = last ? (now - last) / 1000 : 0;
     last = now;
     o.onFrame(dt);
     raf = requestAnimationFrame(tick);
+  };
+  const running = () => ctl.playing() && inView && !document.hidden;
+  const update = () => {
+    const run = running();
+    b.dataset.suspended = String(ctl.playing() && !run);
+    if (run && !raf) {
+      last = 0;
+      raf = requestAnimationFrame(tick);
+    } else if (!run && raf) {
+      cancelAnimationFrame(raf);
+      raf = 0;
+    }
   };
   const ctl = {
     el: b as HTMLElement,
@@ -145,14 +161,26 @@ export function playPause(o: { onFrame: (dt: number) => void; autoplay?: boolean
       if (on === ctl.playing()) return;
       b.setAttribute("aria-pressed", String(on));
       b.textContent = on ? kt("pause") : kt("play");
-      cancelAnimationFrame(raf);
-      last = 0;
-      if (on) raf = requestAnimationFrame(tick);
+      update();
     },
     enable: (on: boolean) => (b.disabled = !on),
     playing: () => b.getAttribute("aria-pressed") === "true",
-    dispose: () => cancelAnimationFrame(raf),
+    dispose: () => {
+      cancelAnimationFrame(raf);
+      raf = 0;
+      seen?.disconnect();
+      document.removeEventListener("visibilitychange", update);
+    },
   };
+  const seen = o.watch && typeof IntersectionObserver !== "undefined"
+    ? new IntersectionObserver((entries) => {
+        inView = entries[entries.length - 1].isIntersecting;
+        update();
+      })
+    : null;
+  if (o.watch && !seen) inView = true;
+  if (o.watch) seen?.observe(o.watch);
+  document.addEventListener("visibilitychange", update);
   b.addEventListener("click", () => ctl.set(!ctl.playing()));
   if (o.autoplay && !reducedMotion()) ctl.set(true);
   return ctl;

@@ -68,7 +68,7 @@ export function linePlot(o: PlotOptions): LinePlot {
         stroke: css(wrap, o.colour(i - 1)) || fg,
         width: 2,
         points: { show: false },
-        value: (_u, v) => (v == null ? (marker ? marker.ys[i - 1].toFixed(decimals) : "–") : v.toFixed(decimals)),
+        value: (_u, v) => (v == null ? (marker?.ys[i - 1]?.toFixed(decimals) ?? "–") : v.toFixed(decimals)),
       });
     }
     plot = new U(

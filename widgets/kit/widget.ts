@@ -34,8 +34,10 @@ export interface Kit<S extends State> {
   segmented(field: keyof S & string): Control<string>;
   /** A button labelled by string `key`, enabled while `enabled(state)` holds. */
   button(key: string, onClick: (s: S) => void, enabled?: (s: S) => boolean): Control<string>;
-  /** Play/pause: each frame maps the state and the seconds elapsed to a state change. */
-  play(step: (s: S, dt: number) => Partial<S>): Control<boolean>;
+  /** Play/pause: each frame maps the state and the seconds elapsed to a state change (an empty
+   * change asks the engine nothing). `offscreen: "pause"` suspends playing while the figure is out
+   * of the viewport or the page hidden. */
+  play(step: (s: S, dt: number) => Partial<S>, o?: { offscreen?: "pause" }): Control<boolean> & { playing(): boolean };
   /** A piece of text in the toolbar that follows the state (e.g. "degree n = 3"). */
   text(cls: string): HTMLElement;
   /** The controls `fill` creates, framed together in the toolbar under the string `key` (a fieldset). */
@@ -106,8 +108,12 @@ export function defineWidget<S extends State, R>(d: WidgetDescription<S, R>): Wi
           if (enabled) state.watch((s) => c.enable(enabled(s)));
           return c;
         },
-        play: (step) => {
-          const c = playPause({ onFrame: (dt) => state.set(step(state.value, dt)) });
+        play: (step, po) => {
+          const onFrame = (dt: number) => {
+            const patch = step(state.value, dt);
+            if (Object.keys(patch).length) state.set(patch);
+          };
+          const c = playPause({ onFrame, watch: po?.offscreen === "pause" ? root : undefined });
           tools.push(c.el);
           frame.onDispose(c.dispose);
           return c;

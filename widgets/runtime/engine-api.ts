@@ -51,6 +51,8 @@ export interface AalabMotion {
   flicker_frames: NDArray;
   flicker: NDArray;
   moves: boolean;
+  rmse_top: number;
+  flicker_top: number;
 }
 
 /** One pixel's samples and resolve taps, in pixels from the middle pixel's top-left corner of a (casteljau.raster.aalab.PatternView) */

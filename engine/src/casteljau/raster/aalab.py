@@ -33,7 +33,7 @@ from casteljau.raster.aa.table import Mode
 from casteljau.raster.pipeline import Scene
 
 __all__ = [
-    "ERROR_SCALE", "LUMA", "MOTION_FRAMES", "SCORE_FRAME", "error_rgba", "errors", "flicker_steps", "frame", "loupe",
+    "ERROR_SCALE", "LUMA", "MOTION_FRAMES", "SCORE_FRAME", "axis_top", "error_rgba", "errors", "flicker_steps", "frame", "loupe",
     "motion", "pattern", "rgba8", "score", "split",
 ]  # fmt: skip
 
@@ -456,13 +456,34 @@ def _motion_truths(scene: str, size: int) -> np.ndarray:
 class Motion(TypedDict):
     """Error and flicker over the frames: ``rmse`` (F,) of frames 0..F-1 against each frame's ground
     truth, ``flicker`` (F - 1,) of frames 1..F-1 (:func:`flicker_steps`), their ``frames`` (F,) and
-    ``flicker_frames`` (F - 1,) numbers, and whether the scene ``moves``."""
+    ``flicker_frames`` (F - 1,) numbers, whether the scene ``moves``, and the tops of the plots'
+    y axes (``rmse_top``, ``flicker_top``: :func:`axis_top` of each series' largest value)."""
 
     frames: NDArray
     rmse: NDArray
     flicker_frames: NDArray
     flicker: NDArray
     moves: bool
+    rmse_top: float
+    flicker_top: float
+
+
+def axis_top(values: Any) -> float:
+    """The smallest of 1, 2, 5 x 10^k at or above the largest of ``values`` (at least 0.001):
+    the top of a plot's y axis from 0.
+
+    Examples
+    --------
+    >>> axis_top([0.0, 0.0097]), axis_top([0.185, 0.05]), axis_top([0.0]), axis_top([0.02])
+    (0.01, 0.2, 0.001, 0.02)
+    """
+    top = max(float(np.max(values)), 1e-3)
+    k = int(np.floor(np.log10(top)))
+    for m in (1, 2, 5, 10):
+        cand = float(f"{m}e{k}")
+        if cand >= top * (1 - 1e-12):
+            return cand
+    return float(f"1e{k + 1}")  # pragma: no cover
 
 
 def _motion_cost(scene: str, mode: str, size: int, **_: object) -> float:
@@ -496,11 +517,14 @@ def motion(scene: Scene = "rotating", mode: Mode = "taa", size: Annotated[int, R
     seq = aa.render_sequence(lambda n: raster.scene(scene, size, size, float(n)), info.name, size, size, MOTION_FRAMES)
     seq = seq.astype(np.float32).astype(np.float64)
     truths = _motion_truths(scene, size)
-    rmse = [quality.rmse(seq[k], truths[k if len(truths) > 1 else 0]) for k in range(MOTION_FRAMES)]
+    rmse = np.array([quality.rmse(seq[k], truths[k if len(truths) > 1 else 0]) for k in range(MOTION_FRAMES)])
+    flicker = flicker_steps(seq, truths)
     return {
         "frames": np.arange(MOTION_FRAMES),
-        "rmse": np.array(rmse),
+        "rmse": rmse,
         "flicker_frames": np.arange(1, MOTION_FRAMES),
-        "flicker": flicker_steps(seq, truths),
+        "flicker": flicker,
         "moves": len(truths) > 1,
+        "rmse_top": axis_top(rmse),
+        "flicker_top": axis_top(flicker),
     }
