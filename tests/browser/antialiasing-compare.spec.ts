@@ -150,21 +150,22 @@ test("two modes across a split: each side is the engine's frame; slider, keys an
     expect(r.right.distinct).toBeGreaterThan(100);
   });
 
-  await test.step("bad input: a frame the engine refuses for mode B keeps the last good picture", async () => {
+  await test.step("mode B's temporal frame 15 is walked one frame per call and is the engine's", async () => {
     await select(lab, /Compare with/).selectOption("taa");
-    const good = await until(lab, (x) => x.compare?.mode === "taa");
-    const frame = lab.locator(".cj-controls label", { hasText: /Frame \(temporal/ }).locator("input");
+    await until(lab, (x) => x.compare?.mode === "taa");
+    const frame = lab.locator(".cj-controls label", { hasText: /Frame number/ }).locator("input");
     await frame.fill("15");
     await frame.press("Enter");
-    await expect(lab).toHaveAttribute("data-error", /size, frame: this call asks for/);
-    await settled(lab);
-    expect(await values(lab)).toEqual(good);
+    const v = await until(lab, (x) => x.frame === 15 && x.compare?.mode === "taa");
+    expect(await lab.getAttribute("data-error")).toBeNull();
+    const engine = await page.evaluate(() => window.casteljau.call("aalab.frame", { scene: "siemens_star", mode: "taa", size: 256, frame: 15 }));
+    expect(v.compare?.digest).toBe(engine.digest);
   });
 
   await test.step("the deep link keeps mode B and the split", async () => {
     const v = await values(lab);
     const url = await settledUrl(page, "aalab");
-    expect(new URL(url).searchParams.get("aalab")).toBe(`siemens_star~none~256~0~${v.loupe.x}~${v.loupe.y}~taa~75`);
+    expect(new URL(url).searchParams.get("aalab")).toBe(`siemens_star~none~256~15~${v.loupe.x}~${v.loupe.y}~taa~75`);
     await page.goto(url);
     await allReady(page);
     expect(await until(labs.first(), (x) => x.compare?.mode === "taa")).toEqual(v);

@@ -39,6 +39,7 @@ test.describe.configure({ timeout: 300_000 });
 // One page load for everything but the deep link's reload: each load boots Pyodide (about half a
 // minute on a loaded CI machine), and the spec should stay near two minutes.
 test("the lab, its loupe, the sample patterns and the error map follow the engine", async ({ page }) => {
+  await page.emulateMedia({ reducedMotion: "reduce" }); // picking a temporal mode does not play its frames
   await page.goto("en/antialiasing/");
   await allReady(page);
   const lab = fig(page, "aalab");
@@ -128,16 +129,20 @@ test("the lab, its loupe, the sample patterns and the error map follow the engin
     await x.press("Enter");
     await expect(lab).toHaveAttribute("data-error", /x: must be <= 120/);
     expect(await values<LabValues>(lab)).toEqual(small);
-    // A temporal frame over one call's work budget at 256 x 256 is refused the same way.
+    // A temporal frame far into its sequence at 256 x 256: the page asks frames 0..15 one call each
+    // (each one frame's work: frame 15 alone would be over one call's budget) and shows frame 15.
     await select(lab, /Anti-aliasing mode/).selectOption("taa");
     await until<LabValues>(lab, (v) => v.mode === "taa");
     await lab.locator(".cj-controls button", { hasText: "256²" }).click();
     await until<LabValues>(lab, (v) => v.size === 256);
-    const frame = number(lab, /Frame \(temporal/);
+    const frame = number(lab, /Frame number/);
     await frame.fill("15");
     await frame.press("Enter");
-    await expect(lab).toHaveAttribute("data-error", /size, frame: this call asks for/);
-    expect((await values<LabValues>(lab)).frame).toBe(0);
+    const v15 = await until<LabValues>(lab, (v) => v.frame === 15);
+    expect(await lab.getAttribute("data-error")).toBeNull();
+    const py15 = "from casteljau.raster import aalab; print(aalab.frame('siemens_star', 'taa', 256, 15)['digest'])";
+    const repo = resolve(__dirname, "../..");
+    expect(v15.digest).toBe(execFileSync(resolve(repo, ".venv/bin/python"), ["-c", py15], { cwd: repo, encoding: "utf8" }).trim());
     await frame.fill("3");
     await frame.press("Enter");
     const v3 = await until<LabValues>(lab, (v) => v.frame === 3);

@@ -88,7 +88,7 @@ def test_motion_rmse_is_quality_rmse_per_frame():
 def test_motion_fits_the_budget_and_bad_input():
     for scene in R.SCENES:
         for mode in aa.MODES:
-            assert aalab._motion_cost(scene, mode, 40) <= WORK_BUDGET
+            assert aalab._motion_cost(scene, mode, 32) <= WORK_BUDGET
     with pytest.raises(ValueError, match="size: must be <= 48"):
         aalab.motion("rotating", "taa", 64)
     with pytest.raises(ValueError, match="mode: unknown value"):
@@ -98,16 +98,25 @@ def test_motion_fits_the_budget_and_bad_input():
 
 
 def test_chapter_temporal_numbers():
-    # The temporal section's numbers: aalab.motion at the figure's 40 x 40.
-    r = lambda scene, mode: aalab.motion(scene, mode, 40)  # noqa: E731
+    # The temporal section's numbers: aalab.motion at the figure's 32 x 32 (widgets/aalab/spec.json view.motion).
+    r = lambda scene, mode: aalab.motion(scene, mode, 32)  # noqa: E731
     star_taa = r("siemens_star", "taa")
-    assert [round(float(star_taa["rmse"][k]), 3) for k in (0, 7, 15)] == [0.185, 0.093, 0.048]
-    assert round(float(r("siemens_star", "msaa4")["rmse"][0]), 3) == 0.062
-    fan_txaa = r("rotating", "txaa4")
-    assert [round(float(fan_txaa["rmse"][k]), 3) for k in (0, 15)] == [0.025, 0.070]
-    assert round(float(r("rotating", "msaa4")["rmse"][15]), 3) == 0.025
-    flick = {m: round(float(r("rotating", m)["flicker"].mean()), 4) for m in ("none", "msaa4", "taa", "txaa4")}
-    assert flick == {"none": 0.0096, "msaa4": 0.0069, "taa": 0.0055, "txaa4": 0.0045}
-    assert round(float(star_taa["flicker"].mean()), 4) == 0.0097
+    assert [round(float(star_taa["rmse"][k]), 3) for k in (0, 7, 15)] == [0.205, 0.103, 0.053]
+    assert round(float(r("siemens_star", "msaa4")["rmse"][0]), 3) == 0.069
+    assert round(float(star_taa["flicker"].mean()), 4) == 0.0121
     mf = r("siemens_star", "mfaa")
-    assert [round(float(mf["rmse"][k]), 3) for k in (0, 1)] == [0.104, 0.062]
+    assert [round(float(mf["rmse"][k]), 3) for k in (0, 1)] == [0.118, 0.070]
+    fan_txaa = r("rotating", "txaa4")
+    assert [round(float(fan_txaa["rmse"][k]), 3) for k in (0, 15)] == [0.033, 0.068]
+    assert round(float(r("rotating", "msaa4")["rmse"][15]), 3) == 0.029
+    flick = {m: round(float(r("rotating", m)["flicker"].mean()), 4) for m in ("none", "msaa4", "taa", "txaa4")}
+    assert flick == {"none": 0.0094, "msaa4": 0.0079, "taa": 0.0056, "txaa4": 0.0043}
+
+
+def test_figure_motion_size_is_the_prose_size():
+    import json
+    from pathlib import Path
+
+    spec = json.loads((Path(__file__).resolve().parents[2] / "widgets/aalab/spec.json").read_text())
+    assert spec["view"]["motion"] == 32
+    assert spec["view"]["temporal"] == list(aa.TEMPORAL_MODES)  # the figure walks exactly the temporal modes

@@ -2225,4 +2225,5 @@ export type EngineFn = keyof EngineCalls;
 export const DEFAULT_DEADLINE_MS = 6000;
 /** Longer waits for the entries marked casteljau.api.heavy. */
 export const DEADLINES_MS: Partial<Record<EngineFn, number>> = {
+  "aalab.motion": 20000,
 };

@@ -26,7 +26,7 @@ from typing import Annotated, Any, TypedDict
 import numpy as np
 
 from casteljau._validate import check_choice, check_int
-from casteljau.api import NDArray, Range, cost
+from casteljau.api import NDArray, Range, cost, heavy
 from casteljau.raster import aa, quality
 from casteljau.raster import pipeline as raster
 from casteljau.raster.aa.table import Mode
@@ -492,11 +492,13 @@ def _motion_cost(scene: str, mode: str, size: int, **_: object) -> float:
     return MOTION_FRAMES * (aa.frame_cost(mode, scene, size, size) + quality.METRIC_COST * size * size) + truths * per_truth
 
 
+@heavy(20)
 @cost(_motion_cost, reduce="size")
-def motion(scene: Scene = "rotating", mode: Mode = "taa", size: Annotated[int, Range(16, 48)] = 40) -> Motion:
+def motion(scene: Scene = "rotating", mode: Mode = "taa", size: Annotated[int, Range(16, 48)] = 32) -> Motion:
     """Browser entry: the error and the flicker of ``mode`` on ``scene`` over :data:`MOTION_FRAMES`
     frames at ``size`` x ``size`` (smaller than the lab's frame: 16 ground truths of the turning fan
-    at 256 x 256 would not fit one call's budget).
+    at 256 x 256 would not fit one call's budget; at 32 x 32 they take about 2 s under Pyodide, once
+    per scene: they are cached, so the other modes' curves cost their frames only).
 
     The frames are :func:`casteljau.raster.aa.render_sequence`'s (single-frame modes: each frame on
     its own), the RMSE is :func:`casteljau.raster.quality.rmse` of the float32 frame against frame
