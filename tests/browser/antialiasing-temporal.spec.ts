@@ -189,8 +189,10 @@ for (const [lang, path] of [["zh", "antialiasing/"], ["en", "en/antialiasing/"]]
       test.use({ ...GOLDEN_DEVICES[device], colorScheme: scheme });
       test(`a paused TXAA 4x frame 5 with MSAA 4x compared, /${path}`, async ({ page }) => {
         await page.goto(`${path}?aalab=${GOLDEN}`);
-        expect(await allDrawn(page)).toBeGreaterThan(0);
         const root = lab(page);
+        // The link walks frames 0..5 of two sequences and two modes' curves, behind the page's other figures.
+        await expect(root).toHaveAttribute("data-ready", "true", { timeout: 180_000 });
+        expect(await allDrawn(page)).toBeGreaterThan(0);
         await until(root, (v) => v.frame === 5 && v.compare?.mode === "msaa4");
         await settled(root);
         await expect(root.locator(".cj-live .cj-aa-motion .cj-plot").nth(1)).toHaveAttribute("data-drawn", "true");
