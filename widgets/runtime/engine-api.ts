@@ -44,6 +44,17 @@ export interface AalabLabLoupe {
   sample_count: number;
 }
 
+/** Error and flicker over the frames: ``rmse`` (F,) of frames 0..F-1 against each frame's ground (casteljau.raster.aalab.Motion) */
+export interface AalabMotion {
+  frames: NDArray;
+  rmse: NDArray;
+  flicker_frames: NDArray;
+  flicker: NDArray;
+  moves: boolean;
+  rmse_top: number;
+  flicker_top: number;
+}
+
 /** One pixel's samples and resolve taps, in pixels from the middle pixel's top-left corner of a (casteljau.raster.aalab.PatternView) */
 export interface AalabPatternView {
   color: NDArray;
@@ -2205,6 +2216,11 @@ export interface EngineCalls {
     args: { size?: number; split?: number };
     result: AalabSplitView;
   };
+  /** casteljau.raster.aalab:motion(scene?, mode?, size?) */
+  "aalab.motion": {
+    args: { scene?: "siemens_star" | "thin_edges" | "rotating" | "mesh" | "random"; mode?: "none" | "ssaa_2x2" | "ssaa_4x4" | "ssaa_rgss4" | "fsaa2_box" | "fsaa2_tent" | "fsaa4_tent" | "msaa2" | "msaa4" | "msaa8" | "csaa8" | "csaa16" | "quincunx" | "cfaa4_narrow" | "cfaa4_wide" | "mlaa" | "fxaa" | "taa" | "txaa2" | "txaa4" | "mfaa"; size?: number };
+    result: AalabMotion;
+  };
   /** casteljau.raster.camera:orbit(yaw, pitch, distance, target?, fovy?, aspect?, near?, far?, points?, viewport?) */
   "camera.orbit": {
     args: { yaw: number; pitch: number; distance: number; target?: number[]; fovy?: number; aspect?: number; near?: number; far?: number; points?: number[][] | null; viewport?: number[] };
@@ -2258,4 +2274,5 @@ export type EngineFn = keyof EngineCalls;
 export const DEFAULT_DEADLINE_MS = 6000;
 /** Longer waits for the entries marked casteljau.api.heavy. */
 export const DEADLINES_MS: Partial<Record<EngineFn, number>> = {
+  "aalab.motion": 20000,
 };
