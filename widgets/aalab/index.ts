@@ -165,7 +165,7 @@ export default defineWidget<State, Answer>({
     // Error and flicker over the frames: one series per mode shown, the marker at the current frame.
     const plotOf = (what: "rmse" | "flicker") => k.plot({
       label: k.t(`plot.${what}`), xLabel: k.t("plot.frame"), yLabel: k.t(`plot.${what}.y`),
-      xRange: [0, lastFrame], yRange: [0, 1], height: 150, decimals: 4,
+      xRange: [0, lastFrame], yRange: [0, 1], height: 150, decimals: 4, fitTicks: true,
       name: (i) => k.t(i === 0 ? "plot.a" : "plot.b"),
       colour: (i) => `--cj-series-${i}`,
     });

@@ -36,10 +36,28 @@ export interface PlotOptions {
   decimals?: number;
   /** Tick values on both axes (default: uPlot's choice). */
   ticks?: number[];
+  /**
+   * Size the y axis to its widest tick label as drawn (`ySize`), so labels like "0.005" never
+   * overlap the axis label; otherwise it is 34 px, which fits up to three characters.
+   */
+  fitTicks?: boolean;
 }
 
 const css = (node: Element, name: string) => getComputedStyle(node).getPropertyValue(name).trim();
-const FONT = "11px sans-serif";
+export const FONT = "11px sans-serif";
+export const TICK = 10; // uPlot's default tick length and gap, set explicitly: ySize adds them up
+export const GAP = 5;
+/** The y axis' width: its ticks, the gap and the widest tick label as drawn (so the axis label,
+ * drawn in its own band outside this width, never overlaps the numbers). */
+export function ySize(u: uPlot, values: string[] | null, axisIdx: number, cycleNum: number): number {
+  const axis = u.axes[axisIdx] as uPlot.Axis & { _size?: number };
+  if (cycleNum > 1 && axis._size) return axis._size; // uPlot re-asks while ticks settle: keep the first answer
+  u.ctx.save();
+  u.ctx.font = FONT;
+  const widest = Math.max(0, ...(values ?? []).map((v) => u.ctx.measureText(v).width));
+  u.ctx.restore();
+  return Math.ceil(TICK + GAP + widest + 4);
+}
 
 export function linePlot(o: PlotOptions): LinePlot {
   const wrap = el("div", { class: "cj-plot", role: "figure", "aria-label": o.label });
@@ -56,9 +74,9 @@ export function linePlot(o: PlotOptions): LinePlot {
     plot?.destroy();
     const fg = css(wrap, "--md-default-fg-color--light") || "#666";
     const grid = css(wrap, "--md-default-fg-color--lightest") || "#ddd";
-    const axis = (label: string): uPlot.Axis => ({
-      label, stroke: fg, font: FONT, labelFont: FONT, labelSize: 18, size: 34,
-      grid: { stroke: grid, width: 1 }, ticks: { stroke: grid, width: 1 },
+    const axis = (label: string, fit = false): uPlot.Axis => ({
+      label, stroke: fg, font: FONT, labelFont: FONT, labelSize: 18, size: fit ? ySize : 34,
+      grid: { stroke: grid, width: 1 }, ticks: { stroke: grid, width: 1, size: TICK }, gap: GAP,
       ...(o.ticks ? { splits: () => o.ticks! } : {}),
     });
     const series: uPlot.Series[] = [{ label: o.xLabel, value: (_u, v) => (v == null ? (marker ? marker.x.toFixed(decimals) : "–") : v.toFixed(decimals)) }];
@@ -77,7 +95,7 @@ export function linePlot(o: PlotOptions): LinePlot {
         height: o.height,
         series,
         scales: { x: { time: false, range: o.xRange }, y: { range: yRange } },
-        axes: [axis(o.xLabel), axis(o.yLabel)],
+        axes: [axis(o.xLabel), axis(o.yLabel, o.fitTicks)],
         legend: { show: true, live: true },
         cursor: { points: { show: false }, drag: { x: false, y: false } },
         hooks: { draw: [drawMarker] },

@@ -5,6 +5,7 @@
 // points; no mathematics of the figure here: it draws what it is given.
 import type uPlot from "uplot";
 import { el } from "./dom";
+import { FONT, GAP, TICK, ySize } from "./plot";
 
 let library: Promise<typeof uPlot> | null = null;
 const load = () => (library ??= import("uplot").then((m) => m.default));
@@ -36,21 +37,7 @@ export interface ScatterOptions {
 }
 
 const css = (node: Element, name: string) => getComputedStyle(node).getPropertyValue(name).trim();
-const FONT = "11px sans-serif";
 const PICK_PX = 12;
-const TICK = 10; // uPlot's default tick length and gap, set explicitly: ySize adds them up
-const GAP = 5;
-/** The y axis' width: its ticks, the gap and the widest tick label as drawn (so the axis label,
- * drawn in its own band outside this width, never overlaps the numbers). */
-function ySize(u: uPlot, values: string[] | null, axisIdx: number, cycleNum: number): number {
-  const axis = u.axes[axisIdx] as uPlot.Axis & { _size?: number };
-  if (cycleNum > 1 && axis._size) return axis._size; // uPlot re-asks while ticks settle: keep the first answer
-  u.ctx.save();
-  u.ctx.font = FONT;
-  const widest = Math.max(0, ...(values ?? []).map((v) => u.ctx.measureText(v).width));
-  u.ctx.restore();
-  return Math.ceil(TICK + GAP + widest + 4);
-}
 
 export function scatterPlot(o: ScatterOptions): ScatterPlot {
   const wrap = el("div", { class: "cj-plot cj-scatter", role: "figure", "aria-label": o.label });
