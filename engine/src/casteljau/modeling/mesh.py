@@ -62,7 +62,12 @@ Conventions:
   index order (the vertex loop), steps ``V+1..V+F`` add the triangles in index-buffer
   order (the triangle loop, two per quad), and step ``V+F+1`` is the finished grid.
 
-Browser entry points (see ``casteljau.registry``): ``figure``, ``export``, ``budget``, ``index_figure``.
+* The cylinder (:func:`cylinder`) wraps the grid around the z axis, u around and v along: the
+  seam column is stored twice (one UV each); :func:`tangents` gives per-vertex tangent frames
+  (Lengyel 2001) for normal mapping; :func:`seam_figure` draws both.
+
+Browser entry points (see ``casteljau.registry``): ``figure``, ``export``, ``budget``, ``index_figure``,
+``cylinder``, ``seam_figure``.
 """
 
 from __future__ import annotations
@@ -106,6 +111,11 @@ __all__ = [
     "signed_areas",
     "to_trimesh",
     "wire_edges",
+    "Cylinder",
+    "SeamFigure",
+    "cylinder",
+    "seam_figure",
+    "tangents",
 ]
 
 # What the page may call, through casteljau.registry (as "mesh.<function>").
@@ -114,6 +124,8 @@ __browser__ = [
     "export",
     "budget",
     "index_figure",
+    "cylinder",
+    "seam_figure",
 ]
 
 #: Largest x_size or y_size accepted: keeps memory bounded (66 049 vertices, 131 072 triangles).
@@ -414,11 +426,7 @@ def _grid(
         # area-weighted: add each face's unnormalized normal to its three vertices. Each
         # face's front normal has z = w h / (xs ys) > 0 (the lattice never folds in XY), so
         # no sum vanishes.
-        corner = faces.ravel().astype(np.intp)  # bincount needs intp (int32 in Pyodide)
-        acc = np.stack(
-            [np.bincount(corner, weights=np.repeat(face_n[:, k], 3), minlength=len(verts)) for k in range(3)], axis=1
-        )
-        vnorm = _unit(acc)
+        vnorm = _smooth(verts, faces, face_n)
         source = np.arange(len(verts), dtype=np.int64)
     else:
         source = faces.ravel().copy()
@@ -822,4 +830,303 @@ def index_figure(
         "vertex_state": vertex_state,
         "face_state": face_state,
         "entry_state": entry_state,
+    }
+
+
+# --- Wrapping the grid into a cylinder: the UV seam, welded normals, tangents -------------------------
+
+#: Fewest quads around a cylinder (:func:`cylinder`): three make a prism, the coarsest closed tube.
+CYLINDER_MIN_AROUND = 3
+#: Largest quads around and along the seam figure's cylinder (:func:`seam_figure`).
+SEAM_MAX_AROUND = 64
+SEAM_MAX_ALONG = 32
+# The seam figure's light: world direction towards the light, off the seam's side so that the two
+# copies' normals (turned +-180/x_size degrees about the axis) get visibly different shading.
+_SEAM_LIGHT = np.array([np.cos(-0.7) * np.cos(0.35), np.sin(-0.7) * np.cos(0.35), np.sin(0.35)])
+# The seam line is drawn this much outside the surface (as a fraction of the radius), clear of it.
+_SEAM_LIFT = 1.01
+# Canvas of the seam figure (width, height), for the camera's aspect.
+SEAM_CANVAS = (640, 400)
+
+Around = Annotated[int, Integral(), Range(CYLINDER_MIN_AROUND, MAX_GRID)]
+Extent = Annotated[float, Range(1e-6, MAX_COORD)]
+
+
+class Cylinder(TypedDict):
+    """Result of :func:`cylinder`: an open tube wrapped from an ``x_size`` x ``y_size`` grid."""
+
+    positions: NDArray  # (V, 3) float64, V = (x_size + 1)(y_size + 1): the seam column is stored twice
+    normals: NDArray  # (V, 3) float64 unit, area-weighted smooth normals (averaged over the seam copies if welded)
+    uvs: NDArray  # (V, 2) float64: u = ix / x_size around, v = iy / y_size along
+    tangents: NDArray  # (V, 4) float64: unit tangent T (xyz) and handedness w = +-1 (:func:`tangents`)
+    indices: NDArray  # (F, 3) int64, counter-clockwise seen from outside (normals point outwards)
+    seam: NDArray  # (2, y_size + 1) int64: the u = 0 copies (row 0) and the u = 1 copies (row 1), bottom to top
+    vertex_count: int
+    triangle_count: int
+    shared_vertex_count: int  # x_size (y_size + 1): the vertices a tube needs when nothing but position is stored
+    seam_angle_deg: float  # largest angle between the normals of two copies of one seam vertex
+
+
+class SeamView(TypedDict):
+    """The seam figure's camera (:func:`casteljau.raster.camera.orbit`) and light."""
+
+    view_proj_gl: NDArray  # (16,) float32, column-major
+    max_pitch: float
+    light: NDArray  # (3,) unit direction towards the light
+    labels: list[Any]  # no labels: the figure names its parts in the legend
+
+
+class SeamFigure(TypedDict):
+    """Result of :func:`seam_figure`: GPU-ready buffers of the cylinder, its seam and its tangent frames."""
+
+    positions: NDArray  # (V, 3) float32
+    normals: NDArray  # (V, 3) float32
+    uvs: NDArray  # (V, 2) float32
+    indices: NDArray  # (3F,) uint32
+    seam_lines: NDArray  # (2 y_size, 3) float32: the seam, as segment pairs, just outside the surface
+    tangent_lines: NDArray  # (2V, 3) float32: from each vertex along T
+    bitangent_lines: NDArray  # (2V, 3) float32: along B = w (N x T)
+    normal_lines: NDArray  # (2V, 3) float32: along N
+    seam_vertices: NDArray  # (2 (y_size + 1),) int64: the seam's u = 0 copies, then its u = 1 copies
+    vertex_count: int
+    triangle_count: int
+    shared_vertex_count: int
+    seam_angle_deg: float
+    handedness: NDArray  # (V,) float32: each vertex's w
+    view: SeamView
+
+
+def _smooth(vertices: np.ndarray, faces: np.ndarray, face_n: np.ndarray, group: np.ndarray | None = None) -> np.ndarray:
+    """Area-weighted smooth normals: each face's unnormalized normal added to its corners, normalized.
+
+    With ``group`` (V,) the sums are pooled per group (``group[i]`` names vertex ``i``'s group, e.g. the
+    one position that several copies share) and every member gets its group's normal.
+    """
+    corner = faces.ravel().astype(np.intp)  # bincount needs intp (int32 in Pyodide)
+    if group is not None:
+        corner = group.astype(np.intp)[corner]
+    acc = np.stack([np.bincount(corner, weights=np.repeat(face_n[:, k], 3), minlength=len(vertices)) for k in range(3)], axis=1)
+    if group is not None:
+        acc = acc[group]
+    return _unit(acc)
+
+
+def _tangents(p: np.ndarray, n: np.ndarray, uv: np.ndarray, faces: np.ndarray) -> np.ndarray:
+    """Kernel of :func:`tangents` (inputs validated; ``n`` unit)."""
+    f0, f1, f2 = (faces[:, k].astype(np.intp) for k in range(3))
+    e1, e2 = p[f1] - p[f0], p[f2] - p[f0]
+    d1, d2 = uv[f1] - uv[f0], uv[f2] - uv[f0]
+    det = d1[:, 0] * d2[:, 1] - d2[:, 0] * d1[:, 1]
+    r = np.divide(1.0, det, out=np.zeros_like(det), where=det != 0.0)  # a face without UV area adds nothing
+    sdir = (e1 * d2[:, 1:2] - e2 * d1[:, 1:2]) * r[:, None]  # dP/du
+    tdir = (e2 * d1[:, 0:1] - e1 * d2[:, 0:1]) * r[:, None]  # dP/dv
+    corner = faces.ravel().astype(np.intp)
+
+    def gather(d: np.ndarray) -> np.ndarray:
+        return np.stack([np.bincount(corner, weights=np.repeat(d[:, k], 3), minlength=len(p)) for k in range(3)], axis=1)
+
+    s, t = gather(sdir), gather(tdir)
+    ortho = s - n * np.sum(n * s, axis=1, keepdims=True)  # Gram-Schmidt against the normal
+    length = np.linalg.norm(ortho, axis=1)
+    scale = np.maximum(np.linalg.norm(s, axis=1), 1e-300)
+    bad = length <= 1e-12 * scale
+    if np.any(bad):  # no usable dP/du (no UV area, or dP/du along n): any unit vector perpendicular to n
+        nb = n[bad]
+        axis = np.where(np.abs(nb[:, 0:1]) < 0.9, np.array([[1.0, 0.0, 0.0]]), np.array([[0.0, 1.0, 0.0]]))
+        ortho[bad] = axis - nb * np.sum(nb * axis, axis=1, keepdims=True)
+        length[bad] = np.linalg.norm(ortho[bad], axis=1)
+    tan = ortho / length[:, None]
+    w = np.where(np.sum(np.cross(n, tan) * t, axis=1) < 0.0, -1.0, 1.0)
+    return np.concatenate([tan, w[:, None]], axis=1)
+
+
+def tangents(positions: Any, normals: Any, uvs: Any, faces: Any) -> np.ndarray:
+    """Per-vertex tangents for normal mapping, (V, 4) float64: unit tangent ``T`` and handedness ``w``.
+
+    ``positions`` (V, 3), ``normals`` (V, 3, not zero; normalized here), ``uvs`` (V, 2), all finite;
+    ``faces`` (F, 3) integer indices in [0, V). Lengyel's method (E. Lengyel, "Computing Tangent
+    Space Basis Vectors for an Arbitrary Mesh", 2001): for a triangle with edges
+    ``e1 = p1 - p0``, ``e2 = p2 - p0`` and UV differences ``(du1, dv1)``, ``(du2, dv2)``,
+
+    ``dP/du = (dv2 e1 - dv1 e2) / (du1 dv2 - du2 dv1)``, ``dP/dv = (du1 e2 - du2 e1) / (du1 dv2 - du2 dv1)``;
+
+    each vertex sums them over its triangles (a triangle whose UVs have no area adds nothing),
+    then ``T = normalize(s - N (N . s))`` (Gram-Schmidt against the normal ``N``) and
+    ``w = sign((N x T) . t)`` with ``t`` the summed dP/dv: ``+1`` when ``B = N x T`` runs along
+    +v, ``-1`` where the UVs are mirrored. A shader rebuilds ``B = w (N x T)`` and maps a
+    tangent-space normal ``(x, y, z)`` to ``x T + y B + z N``. Where no usable dP/du exists,
+    ``T`` is some unit vector perpendicular to ``N``. MikkTSpace (M. Mikkelsen, 2008), which
+    Blender and Unity use, refines the same construction with angle weights and splits
+    vertices whose tangents disagree; on the book's grids both give the same directions.
+
+    Examples
+    --------
+    >>> from casteljau.modeling import mesh
+    >>> g = mesh.grid(2, 2, winding="ccw")  # u along +x, v along +y, normal +z
+    >>> mesh.tangents(g.vertices, g.normals, g.uvs, g.faces)[0].tolist()
+    [1.0, 0.0, 0.0, 1.0]
+    >>> mirrored = g.uvs * [-1.0, 1.0] + [1.0, 0.0]  # u = 1 - x: the texture is mirrored
+    >>> mesh.tangents(g.vertices, g.normals, mirrored, g.faces)[0].tolist()
+    [-1.0, 0.0, 0.0, -1.0]
+    """
+    cap = 3 * (MAX_GRID + 1) ** 2 * 6
+    p = as_float_array("positions", positions, ndim=2, last=3, max_size=cap)
+    n = as_float_array("normals", normals, ndim=2, last=3, max_size=cap)
+    uv = as_float_array("uvs", uvs, ndim=2, last=2, max_size=cap)
+    if len(n) != len(p) or len(uv) != len(p):
+        raise ValueError(f"normals, uvs: need one per position ({len(p)}), got {len(n)} and {len(uv)}")
+    length = np.linalg.norm(n, axis=1)
+    if np.any(length == 0.0) or not np.all(np.isfinite(length)):
+        raise ValueError("normals: every normal must be finite and non-zero")
+    f = _check_faces(faces, len(p))
+    return _tangents(p, n / length[:, None], uv, f)
+
+
+def _check_faces(faces: Any, n_vertices: int) -> np.ndarray:
+    try:
+        f = np.asarray(faces)
+    except (TypeError, ValueError) as exc:
+        raise ValueError(f"faces: not an integer array ({exc})") from None
+    if f.ndim != 2 or f.shape[1] != 3:
+        raise ValueError(f"faces: expected shape (F, 3), got {f.shape}")
+    if f.size and not np.issubdtype(f.dtype, np.integer):
+        raise ValueError(f"faces: expected integer indices, got dtype {f.dtype}")
+    f = f.astype(np.intp)
+    if f.size and (f.min() < 0 or f.max() >= n_vertices):
+        raise ValueError(f"faces: indices must lie in [0, {n_vertices - 1}]")
+    return f
+
+
+def _cylinder(xs: int, ys: int, radius: float, length: float, weld: bool) -> Cylinder:
+    ix, iy = np.meshgrid(np.arange(xs + 1, dtype=np.int64), np.arange(ys + 1, dtype=np.int64))
+    u, v = ix / xs, iy / ys
+    angle = 2.0 * np.pi * u
+    # the last column repeats the first exactly (cos 2 pi, sin 2 pi are not exactly 1, 0)
+    angle[:, -1] = 0.0
+    pos = np.stack([radius * np.cos(angle), radius * np.sin(angle), (v - 0.5) * length], axis=-1).reshape(-1, 3)
+    uvs = np.stack([u, v], axis=-1).reshape(-1, 2)
+    faces = _lattice_faces(xs, ys, "ccw")  # du x dv points outwards
+    face_n = _front_normals(pos, faces, "ccw")
+    group = None
+    if weld:  # pool each u = 1 copy with its u = 0 twin: same position, different UVs
+        group = (iy * (xs + 1) + ix % xs).ravel()
+    normals = _smooth(pos, faces, face_n, group)
+    seam = np.stack([np.arange(ys + 1, dtype=np.int64) * (xs + 1), np.arange(ys + 1, dtype=np.int64) * (xs + 1) + xs])
+    cos = np.clip(np.sum(normals[seam[0]] * normals[seam[1]], axis=1), -1.0, 1.0)
+    return {
+        "positions": pos,
+        "normals": normals,
+        "uvs": uvs,
+        "tangents": _tangents(pos, normals, uvs, faces),
+        "indices": faces,
+        "seam": seam,
+        "vertex_count": len(pos),
+        "triangle_count": len(faces),
+        "shared_vertex_count": xs * (ys + 1),
+        "seam_angle_deg": float(np.degrees(np.arccos(cos)).max()),
+    }
+
+
+@checked
+def cylinder(x_size: Around, y_size: GridSize, radius: Extent = 0.4, length: Extent = 0.8, weld: bool = False) -> Cylinder:
+    """The grid wrapped into an open cylinder: ``x_size`` quads around (u), ``y_size`` along the z axis (v).
+
+    Lattice vertex ``(ix, iy)`` (index ``iy (x_size + 1) + ix``, as in :func:`grid`) sits at angle
+    ``phi = 2 pi u`` with ``u = ix / x_size``: ``(radius cos phi, radius sin phi, (v - 1/2) length)``,
+    ``v = iy / y_size``. The column ``ix = x_size`` (u = 1) lies exactly on the column ``ix = 0``
+    (u = 0): the seam. Its vertices are stored twice because a vertex carries one UV, and the
+    texture needs u = 1 on the last quad's side and u = 0 on the first's; so the tube has
+    ``(x_size + 1)(y_size + 1)`` vertices, against ``x_size (y_size + 1)`` without UVs.
+    Triangles are :func:`grid`'s counter-clockwise ones, which face outwards here
+    (``dP/du x dP/dv`` is the outward radial direction).
+
+    Normals are :func:`grid`'s area-weighted smooth normals (what Unity's ``RecalculateNormals``
+    computes). Unwelded (``weld=False``), a seam copy only sees the triangles on its own side: it
+    gets the normal of the first (u = 0) or last (u = 1) column of quads, turned by
+    ``180 / x_size`` degrees from the radial direction, and the two copies differ by
+    ``360 / x_size`` degrees, a crease in the shading. ``weld=True`` pools the sums of each pair
+    of copies (UVs kept), which gives both the normal every other vertex of their row gets: the
+    radial ``(cos phi, sin phi, 0)`` on inner rows. On the two rims it is turned towards -u by
+    ``atan(tan(180 deg / x_size) / 3)`` (7.86 degrees for 8 quads), welded or not: a rim vertex
+    has two triangles of the quad before it and one of the quad after (the diagonal's side),
+    and area weighting counts them; angle weighting (trimesh) does not. ``seam_angle_deg`` is the largest angle between the two copies' normals;
+    ``tangents`` are :func:`tangents` of the result (``T`` along ``dP/du``, ``w = +1``).
+    ``3 <= x_size <= 256``, ``1 <= y_size <= 256``, ``radius`` and ``length`` in ``[1e-6, 1e9]``.
+
+    Examples
+    --------
+    >>> from casteljau.modeling import mesh
+    >>> c = mesh.cylinder(8, 4)
+    >>> c["vertex_count"], c["shared_vertex_count"], c["triangle_count"], round(c["seam_angle_deg"], 9)
+    (45, 40, 64, 45.0)
+    >>> c["seam"][:, 0].tolist(), c["positions"][0].tolist() == c["positions"][8].tolist()  # same place, two UVs
+    ([0, 8], True)
+    >>> w = mesh.cylinder(8, 4, weld=True)
+    >>> round(w["seam_angle_deg"], 9), (w["normals"][9].round(12) + 0.0).tolist(), w["uvs"][17].tolist()  # row 1, u = 0 and 1
+    (0.0, [1.0, 0.0, 0.0], [1.0, 0.25])
+    """
+    return _cylinder(int(x_size), int(y_size), float(radius), float(length), bool(weld))
+
+
+def _pairs(start: np.ndarray, end: np.ndarray) -> np.ndarray:
+    """Segments from ``start[i]`` to ``end[i]`` as consecutive rows (a LINES buffer), float32."""
+    out = np.empty((2 * len(start), 3), dtype=np.float32)
+    out[0::2], out[1::2] = start, end
+    return out
+
+
+@checked
+def seam_figure(
+    x_size: Annotated[int, Integral(), Range(CYLINDER_MIN_AROUND, SEAM_MAX_AROUND)] = 8,
+    y_size: Annotated[int, Integral(), Range(1, SEAM_MAX_ALONG)] = 4,
+    weld: bool = False,
+    frame_length: Annotated[float, Range(0.0, 1.0)] = 0.09,
+    yaw: Annotated[float, Range(-100.0, 100.0)] = 0.0,
+    pitch: Annotated[float, Range(-1.5, 1.5)] = 0.3,
+    distance: Annotated[float, Range(1.0, 8.0)] = 1.9,
+) -> SeamFigure:
+    """The seam figure: :func:`cylinder` (radius 0.4, length 0.8) as GPU buffers, with its seam and tangent frames.
+
+    ``seam_lines``: the seam column (u = 0, at +x) as segments, ``1.01 radius`` from the axis;
+    ``tangent_lines``, ``bitangent_lines``, ``normal_lines``: from each vertex ``p`` to
+    ``p + frame_length T``, ``p + frame_length B`` with ``B = w (N x T)``, and
+    ``p + frame_length N``. ``view``: the :func:`casteljau.raster.camera.orbit` camera at
+    ``(yaw, pitch, distance)`` (fovy 0.8, the 640 x 400 canvas) and a fixed light at azimuth
+    -0.7 rad, elevation 0.35 rad, beside the seam so that a crease shows. Counts as in :func:`cylinder`.
+
+    Examples
+    --------
+    >>> from casteljau.modeling import mesh
+    >>> f = mesh.seam_figure()
+    >>> f["vertex_count"], f["shared_vertex_count"], round(f["seam_angle_deg"], 6), f["seam_vertices"].tolist()[:3]
+    (45, 40, 45.0, [0, 9, 18])
+    >>> g = mesh.seam_figure(weld=True)  # welded, vertex 9 (row 1, u = 0): N = +x, T = d/du direction = +y
+    >>> round(g["seam_angle_deg"], 6), (g["tangent_lines"][19].astype(float).round(6) + 0.0).tolist(), (g["normal_lines"][19].astype(float).round(6) + 0.0).tolist()
+    (0.0, [0.4, 0.09, -0.2], [0.49, 0.0, -0.2])
+    """
+    from casteljau.raster import camera
+
+    c = _cylinder(int(x_size), int(y_size), 0.4, 0.8, bool(weld))
+    p, n, t4 = c["positions"], c["normals"], c["tangents"]
+    tan, w = t4[:, :3], t4[:, 3]
+    bit = w[:, None] * np.cross(n, tan)
+    seam_pts = p[c["seam"][0]] * np.array([_SEAM_LIFT, _SEAM_LIFT, 1.0])
+    width, height = SEAM_CANVAS
+    cam = camera.orbit(yaw, pitch, distance, fovy=0.8, aspect=width / height, viewport=np.array([width, height], float))
+    return {
+        "positions": p.astype(np.float32),
+        "normals": n.astype(np.float32),
+        "uvs": c["uvs"].astype(np.float32),
+        "indices": c["indices"].astype(np.uint32).ravel(),
+        "seam_lines": _pairs(seam_pts[:-1], seam_pts[1:]),
+        "tangent_lines": _pairs(p, p + frame_length * tan),
+        "bitangent_lines": _pairs(p, p + frame_length * bit),
+        "normal_lines": _pairs(p, p + frame_length * n),
+        "seam_vertices": c["seam"].ravel(),
+        "vertex_count": c["vertex_count"],
+        "triangle_count": c["triangle_count"],
+        "shared_vertex_count": c["shared_vertex_count"],
+        "seam_angle_deg": c["seam_angle_deg"],
+        "handedness": w.astype(np.float32),
+        "view": {"view_proj_gl": cam["view_proj_gl"], "max_pitch": cam["max_pitch"], "light": _SEAM_LIGHT.copy(), "labels": []},
     }
