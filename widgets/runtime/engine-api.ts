@@ -892,6 +892,20 @@ export interface MeshBudget {
   vertices_per_triangle: number;
 }
 
+/** Result of :func:`cylinder`: an open tube wrapped from an ``x_size`` x ``y_size`` grid. (casteljau.modeling.mesh.Cylinder) */
+export interface MeshCylinder {
+  positions: NDArray;
+  normals: NDArray;
+  uvs: NDArray;
+  tangents: NDArray;
+  indices: NDArray;
+  seam: NDArray;
+  vertex_count: number;
+  triangle_count: number;
+  shared_vertex_count: number;
+  seam_angle_deg: number;
+}
+
 /** Result of :func:`figure`: GPU-ready buffers. (casteljau.modeling.mesh.MeshFigure) */
 export interface MeshFigure {
   positions: NDArray;
@@ -936,6 +950,41 @@ export interface MeshIndexFigure {
   vertex_state: NDArray;
   face_state: NDArray;
   entry_state: NDArray;
+}
+
+/** Result of :func:`seam_figure`: GPU-ready buffers of the cylinder, its seam and its tangent frames. (casteljau.modeling.mesh.SeamFigure) */
+export interface MeshSeamFigure {
+  positions: NDArray;
+  normals: NDArray;
+  uvs: NDArray;
+  indices: NDArray;
+  seam_lines: NDArray;
+  tangent_lines: NDArray;
+  bitangent_lines: NDArray;
+  normal_lines: NDArray;
+  seam_vertices: NDArray;
+  vertex_count: number;
+  triangle_count: number;
+  shared_vertex_count: number;
+  seam_angle_deg: number;
+  handedness: NDArray;
+  view: MeshSeamView;
+}
+
+/** A text label at canvas pixels (the seam figure has none; the kit's scene takes the list). (casteljau.modeling.mesh.SeamLabel) */
+export interface MeshSeamLabel {
+  text: string;
+  x: number;
+  y: number;
+  visible: boolean;
+}
+
+/** The seam figure's camera (:func:`casteljau.raster.camera.orbit`) and light. (casteljau.modeling.mesh.SeamView) */
+export interface MeshSeamView {
+  view_proj_gl: NDArray;
+  max_pitch: number;
+  light: NDArray;
+  labels: MeshSeamLabel[];
 }
 
 /** A strict or loose octree (dim 3) / quadtree (dim 2); see the module docstring. (casteljau.spatial.octree.Octree) */
@@ -1425,6 +1474,16 @@ export interface EngineCalls {
   "mesh.index_figure": {
     args: { x_size?: number; y_size?: number; winding?: "cw" | "ccw"; step?: number; box_width?: number; box_height?: number; shrink?: number; label_dx?: number; label_dy?: number };
     result: MeshIndexFigure;
+  };
+  /** casteljau.modeling.mesh:cylinder(x_size, y_size, radius?, length?, weld?) */
+  "mesh.cylinder": {
+    args: { x_size: number; y_size: number; radius?: number; length?: number; weld?: boolean };
+    result: MeshCylinder;
+  };
+  /** casteljau.modeling.mesh:seam_figure(x_size?, y_size?, weld?, frame_length?, yaw?, pitch?, distance?) */
+  "mesh.seam_figure": {
+    args: { x_size?: number; y_size?: number; weld?: boolean; frame_length?: number; yaw?: number; pitch?: number; distance?: number };
+    result: MeshSeamFigure;
   };
   /** casteljau.rotation.axis_angle:from_axis_angle(axis, angle) */
   "axis_angle.from_axis_angle": {

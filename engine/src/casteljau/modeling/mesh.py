@@ -867,13 +867,22 @@ class Cylinder(TypedDict):
     seam_angle_deg: float  # largest angle between the normals of two copies of one seam vertex
 
 
+class SeamLabel(TypedDict):
+    """A text label at canvas pixels (the seam figure has none; the kit's scene takes the list)."""
+
+    text: str
+    x: float
+    y: float
+    visible: bool
+
+
 class SeamView(TypedDict):
     """The seam figure's camera (:func:`casteljau.raster.camera.orbit`) and light."""
 
     view_proj_gl: NDArray  # (16,) float32, column-major
     max_pitch: float
     light: NDArray  # (3,) unit direction towards the light
-    labels: list[Any]  # no labels: the figure names its parts in the legend
+    labels: list[SeamLabel]  # empty: the figure names its parts in the legend
 
 
 class SeamFigure(TypedDict):
@@ -1012,7 +1021,8 @@ def _cylinder(xs: int, ys: int, radius: float, length: float, weld: bool) -> Cyl
         group = (iy * (xs + 1) + ix % xs).ravel()
     normals = _smooth(pos, faces, face_n, group)
     seam = np.stack([np.arange(ys + 1, dtype=np.int64) * (xs + 1), np.arange(ys + 1, dtype=np.int64) * (xs + 1) + xs])
-    cos = np.clip(np.sum(normals[seam[0]] * normals[seam[1]], axis=1), -1.0, 1.0)
+    a, b = normals[seam[0]], normals[seam[1]]
+    angle_between = np.arctan2(np.linalg.norm(np.cross(a, b), axis=1), np.sum(a * b, axis=1))  # exact near 0
     return {
         "positions": pos,
         "normals": normals,
@@ -1023,7 +1033,7 @@ def _cylinder(xs: int, ys: int, radius: float, length: float, weld: bool) -> Cyl
         "vertex_count": len(pos),
         "triangle_count": len(faces),
         "shared_vertex_count": xs * (ys + 1),
-        "seam_angle_deg": float(np.degrees(np.arccos(cos)).max()),
+        "seam_angle_deg": float(np.degrees(angle_between).max()),
     }
 
 
