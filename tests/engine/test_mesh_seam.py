@@ -144,6 +144,9 @@ def test_cylinder_tangents_follow_d_du(x, y):
     phi = np.arctan2(w["positions"][inner, 1], w["positions"][inner, 0])
     np.testing.assert_allclose(t[inner, :3], np.stack([-np.sin(phi), np.cos(phi), 0 * phi], axis=1), atol=1e-12)
     np.testing.assert_array_equal(t[:, 3], 1.0)  # N x T = +z = dP/dv: right-handed everywhere
+    # welded, the two copies' frames coincide on every row, rims included (all chords are horizontal)
+    lo, hi = w["seam"]
+    np.testing.assert_allclose(t[lo], t[hi], atol=1e-12)
     # unwelded, a seam copy's tangent is its own column's chord direction (perpendicular to its face normal)
     c = mesh.cylinder(x, y)
     lo, hi = c["seam"]

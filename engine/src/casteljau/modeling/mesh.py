@@ -964,8 +964,8 @@ def tangents(positions: Any, normals: Any, uvs: Any, faces: Any) -> np.ndarray:
     ``w = sign((N x T) . t)`` with ``t`` the summed dP/dv: ``+1`` when ``B = N x T`` runs along
     +v, ``-1`` where the UVs are mirrored. A shader rebuilds ``B = w (N x T)`` and maps a
     tangent-space normal ``(x, y, z)`` to ``x T + y B + z N``. Where no usable dP/du exists,
-    ``T`` is some unit vector perpendicular to ``N``. MikkTSpace (M. Mikkelsen, 2008), which
-    Blender and Unity use, refines the same construction with angle weights and splits
+    ``T`` is some unit vector perpendicular to ``N``. MikkTSpace (M. Mikkelsen, 2008), Unity's model-import default and
+    what glTF 2.0 asks for when a file carries no tangents, refines the same construction with angle weights and splits
     vertices whose tangents disagree; on the book's grids both give the same directions.
 
     Examples
@@ -1091,9 +1091,9 @@ def seam_figure(
     y_size: Annotated[int, Integral(), Range(1, SEAM_MAX_ALONG)] = 4,
     weld: bool = False,
     frame_length: Annotated[float, Range(0.0, 1.0)] = 0.09,
-    yaw: Annotated[float, Range(-100.0, 100.0)] = 0.0,
-    pitch: Annotated[float, Range(-1.5, 1.5)] = 0.3,
-    distance: Annotated[float, Range(1.0, 8.0)] = 1.9,
+    yaw: Annotated[float, Range(-100.0, 100.0)] = -0.3,
+    pitch: Annotated[float, Range(-1.5, 1.5)] = 0.35,
+    distance: Annotated[float, Range(1.0, 8.0)] = 1.6,
 ) -> SeamFigure:
     """The seam figure: :func:`cylinder` (radius 0.4, length 0.8) as GPU buffers, with its seam and tangent frames.
 
