@@ -10,7 +10,7 @@ import { resolve } from "node:path";
 import { expect, test, type Locator, type Page } from "@playwright/test";
 import { encode, loadSpec, type State } from "../../widgets/kit/spec";
 import { GOLDEN_DEVICES, allDrawn, allReady, alone, settled, settledUrl } from "./helpers";
-import { matchesReference } from "./reference";
+import { compareCanvas, matchesReference } from "./reference";
 
 const specJson = JSON.parse(readFileSync(resolve(__dirname, "../../widgets/seam/spec.json"), "utf8"));
 const spec = loadSpec(specJson);
@@ -54,6 +54,8 @@ test("seam: reference renders as the checkboxes change; counts and seam angle ar
   await toggle("Weld the seam's normals", "welded");
   v = await expectEngine(page, root, 8, 4, true);
   expect(v.seam_angle_deg).toBeCloseTo(0, 9);
+  // the crease is gone: the welded canvas is far from the unwelded reference (mean 3.1/255, 8 % of pixels by > 16)
+  expect((await compareCanvas(root, readFileSync(resolve(__dirname, "../../.cache/reference/seam-default.png")))).fractionOver16).toBeGreaterThan(0.04);
   await expect(root.locator(".cj-summary")).toContainText("the seam's normals are 0.0° apart (welded)");
   await box("Weld the seam's normals").click();
   await toggle("UV checker texture", "texture");

@@ -952,6 +952,16 @@ export interface MeshIndexFigure {
   entry_state: NDArray;
 }
 
+/** Result of :func:`normal_error`: smooth normals against the height function's exact normals. (casteljau.modeling.mesh.NormalError) */
+export interface MeshNormalError {
+  max_deg: number;
+  interior_max_deg: number;
+  mean_deg: number;
+  argmax: number;
+  flipped_quads: number;
+  diagonal_gap: number;
+}
+
 /** Result of :func:`seam_figure`: GPU-ready buffers of the cylinder, its seam and its tangent frames. (casteljau.modeling.mesh.SeamFigure) */
 export interface MeshSeamFigure {
   positions: NDArray;
@@ -1484,6 +1494,11 @@ export interface EngineCalls {
   "mesh.seam_figure": {
     args: { x_size?: number; y_size?: number; weld?: boolean; frame_length?: number; yaw?: number; pitch?: number; distance?: number };
     result: MeshSeamFigure;
+  };
+  /** casteljau.modeling.mesh:normal_error(x_size, y_size, height?, amplitude?, diagonal?) */
+  "mesh.normal_error": {
+    args: { x_size: number; y_size: number; height?: "flat" | "wave" | "bump" | "saddle"; amplitude?: number; diagonal?: "fixed" | "flipped" | "alternate" | "shorter" };
+    result: MeshNormalError;
   };
   /** casteljau.rotation.axis_angle:from_axis_angle(axis, angle) */
   "axis_angle.from_axis_angle": {

@@ -82,6 +82,7 @@ from casteljau._validate import as_float_array, check_choice, check_float, check
 from casteljau.api import Integral, NDArray, Range, checked, cost
 
 __all__ = [
+    "DIAGONALS",
     "EXPORT_FORMATS",
     "FIGURE_NORMALS",
     "HEIGHT_PRESETS",
@@ -116,6 +117,9 @@ __all__ = [
     "cylinder",
     "seam_figure",
     "tangents",
+    "NormalError",
+    "normal_error",
+    "preset_normals",
 ]
 
 # What the page may call, through casteljau.registry (as "mesh.<function>").
@@ -126,6 +130,7 @@ __browser__ = [
     "index_figure",
     "cylinder",
     "seam_figure",
+    "normal_error",
 ]
 
 #: Largest x_size or y_size accepted: keeps memory bounded (66 049 vertices, 131 072 triangles).
@@ -151,6 +156,7 @@ NORMAL_MODES = ("smooth", "flat")
 FIGURE_NORMALS = ("smooth", "flat", "none")
 UV_DIVISIONS = ("float", "integer")
 HEIGHT_PRESETS = ("flat", "wave", "bump", "saddle")
+DIAGONALS = ("fixed", "flipped", "alternate", "shorter")
 EXPORT_FORMATS = ("obj", "glb", "stl", "ply")
 
 # sigma of the "bump" preset, in unit-square coordinates
@@ -250,6 +256,7 @@ class Grid:
     winding: str
     normal_mode: str
     uv_division: str
+    diagonal: str = "fixed"
 
     @property
     def vertex_count(self) -> int:
@@ -294,17 +301,23 @@ def _preset(name: str, u: np.ndarray, v: np.ndarray, amp: float) -> np.ndarray:
     return amp * ((2.0 * u - 1.0) ** 2 - (2.0 * v - 1.0) ** 2)
 
 
-def _lattice_faces(x_size: int, y_size: int, winding: str) -> np.ndarray:
-    """Triangle indices of the lattice, (2*x_size*y_size, 3) int64, quads row-major."""
+def _lattice_faces(x_size: int, y_size: int, winding: str, flip: np.ndarray | None = None) -> np.ndarray:
+    """Triangle indices of the lattice, (2*x_size*y_size, 3) int64, quads row-major.
+
+    ``flip`` (y_size, x_size) bool: the quads cut along the other diagonal (lower-left to upper-right).
+    """
     r = x_size + 1
     ix, iy = np.meshgrid(np.arange(x_size, dtype=np.int64), np.arange(y_size, dtype=np.int64))
-    vi = (iy * r + ix).ravel()
-    if winding == "cw":  # the notes' Unity order
-        t1 = np.stack([vi, vi + r, vi + 1], axis=1)
-        t2 = np.stack([vi + 1, vi + r, vi + r + 1], axis=1)
-    else:
-        t1 = np.stack([vi, vi + 1, vi + r], axis=1)
-        t2 = np.stack([vi + 1, vi + r + 1, vi + r], axis=1)
+    a = (iy * r + ix).ravel()  # lower-left; b lower-right, c upper-left, d upper-right
+    b, c, d = a + 1, a + r, a + r + 1
+    t1 = np.stack([a, b, c], axis=1)  # counter-clockwise seen from +z, diagonal b-c
+    t2 = np.stack([b, d, c], axis=1)
+    if flip is not None:  # diagonal a-d
+        f = flip.ravel()[:, None]
+        t1 = np.where(f, np.stack([a, b, d], axis=1), t1)
+        t2 = np.where(f, np.stack([a, d, c], axis=1), t2)
+    if winding == "cw":  # the notes' Unity order: the last two indices swapped
+        t1, t2 = t1[:, [0, 2, 1]], t2[:, [0, 2, 1]]
     return np.stack([t1, t2], axis=1).reshape(-1, 3)
 
 
@@ -365,6 +378,7 @@ def grid(
     height_fn: Callable[[np.ndarray, np.ndarray], np.ndarray] | str | Any = None,
     amplitude: Any = 0.25,
     normals: str = "smooth",
+    diagonal: str = "fixed",
 ) -> Grid:
     """Build the grid of ``x_size`` by ``y_size`` quads (conventions in the module docstring).
 
@@ -377,6 +391,11 @@ def grid(
     vertex order; or a preset name from :data:`HEIGHT_PRESETS` scaled by
     ``amplitude`` (ignored otherwise). Heights lie within ``+-MAX_COORD``.
     ``normals``: ``"smooth"`` or ``"flat"`` (flat normals unshare the vertices: 3 per triangle).
+    ``diagonal``: how each quad is cut (:data:`DIAGONALS`): ``"fixed"`` along lower-right to
+    upper-left, the notes' triangles; ``"flipped"`` along lower-left to upper-right; ``"alternate"``
+    flipped where ``ix + iy`` is odd (a checkerboard of the two); ``"shorter"`` along whichever
+    diagonal is shorter in 3D (ties keep ``"fixed"``), which on a height field follows a valley
+    rather than cutting across it.
 
     Returns a :class:`Grid`. Unity's tutorial equivalent: Catlike Coding,
     "Procedural Grid" (2015), which the course notes follow.
@@ -403,12 +422,29 @@ def grid(
     winding = check_choice("winding", winding, WINDINGS)
     uv_division = check_choice("uv_division", uv_division, UV_DIVISIONS)
     normals = check_choice("normals", normals, NORMAL_MODES)
+    diagonal = check_choice("diagonal", diagonal, DIAGONALS)
     amp = check_float("amplitude", amplitude, lo=-MAX_COORD, hi=MAX_COORD)
-    return _grid(xs, ys, w, h, winding, uv_division, height_fn, amp, normals)
+    return _grid(xs, ys, w, h, winding, uv_division, height_fn, amp, normals, diagonal)
+
+
+def _flip_mask(diagonal: str, verts: np.ndarray, xs: int, ys: int) -> np.ndarray | None:
+    """Which quads take the lower-left to upper-right diagonal, (ys, xs) bool, or None for none."""
+    if diagonal == "fixed":
+        return None
+    iy, ix = np.meshgrid(np.arange(ys), np.arange(xs), indexing="ij")
+    if diagonal == "flipped":
+        return np.ones((ys, xs), dtype=bool)
+    if diagonal == "alternate":
+        return (ix + iy) % 2 == 1
+    p = verts.reshape(ys + 1, xs + 1, 3)
+    ad = np.linalg.norm(p[1:, 1:] - p[:-1, :-1], axis=-1)
+    bc = np.linalg.norm(p[1:, :-1] - p[:-1, 1:], axis=-1)
+    return ad < bc
 
 
 def _grid(
-    xs: int, ys: int, w: float, h: float, winding: str, uv_division: str, height_fn: Any, amp: float, normals: str
+    xs: int, ys: int, w: float, h: float, winding: str, uv_division: str, height_fn: Any, amp: float, normals: str,
+    diagonal: str = "fixed",
 ) -> Grid:
     ix, iy = np.meshgrid(np.arange(xs + 1, dtype=np.int64), np.arange(ys + 1, dtype=np.int64))
     u, v = ix / xs, iy / ys
@@ -419,7 +455,7 @@ def _grid(
         uvs = np.stack([u, v], axis=-1).reshape(-1, 2)
     else:  # the integer-division mistake: C# int / int truncates
         uvs = np.stack([ix // xs, iy // ys], axis=-1).reshape(-1, 2).astype(np.float64)
-    faces = _lattice_faces(xs, ys, winding)
+    faces = _lattice_faces(xs, ys, winding, _flip_mask(diagonal, verts, xs, ys))
     face_n = _front_normals(verts, faces, winding)
 
     if normals == "smooth":
@@ -438,7 +474,7 @@ def _grid(
     arrays = [verts, faces, vnorm, uvs, source]
     for arr in arrays:
         arr.setflags(write=False)
-    return Grid(verts, faces, vnorm, uvs, source, xs, ys, w, h, winding, normals, uv_division)
+    return Grid(verts, faces, vnorm, uvs, source, xs, ys, w, h, winding, normals, uv_division, diagonal)
 
 
 def _check_grid(grid_: Any) -> Grid:
@@ -1139,4 +1175,101 @@ def seam_figure(
         "seam_angle_deg": c["seam_angle_deg"],
         "handedness": w.astype(np.float32),
         "view": {"view_proj_gl": cam["view_proj_gl"], "max_pitch": cam["max_pitch"], "light": _SEAM_LIGHT.copy(), "labels": []},
+    }
+
+
+# --- The diagonal choice: computed against analytic normals on the unit grid -----------------------------
+
+Diagonal = Literal["fixed", "flipped", "alternate", "shorter"]
+
+
+class NormalError(TypedDict):
+    """Result of :func:`normal_error`: smooth normals against the height function's exact normals."""
+
+    max_deg: float  # largest angle over every vertex
+    interior_max_deg: float  # largest angle over the vertices off the border
+    mean_deg: float
+    argmax: int  # the vertex of max_deg
+    flipped_quads: int  # quads cut along the lower-left to upper-right diagonal
+    diagonal_gap: float  # largest |(z_a + z_d) - (z_b + z_c)| / 2 over the quads: the two cuts' heights at a quad's centre
+
+
+def preset_normals(name: str, u: Any, v: Any, amplitude: float) -> np.ndarray:
+    """Exact unit normals of the height preset on the unit grid (x = u - 1/2, y = v - 1/2), (..., 3).
+
+    ``normalize(-dz/du, -dz/dv, 1)`` with (``A`` = amplitude): wave ``dz/du = 2 pi A cos(2 pi u) cos(2 pi v)``,
+    ``dz/dv = -2 pi A sin(2 pi u) sin(2 pi v)``; bump ``dz/du = -z (u - 1/2) / 0.2^2`` (and v alike);
+    saddle ``dz/du = 4 A (2u - 1)``, ``dz/dv = -4 A (2v - 1)``; flat ``0``.
+
+    Examples
+    --------
+    >>> from casteljau.modeling import mesh
+    >>> (mesh.preset_normals("saddle", 0.5, 0.5, 1.0) + 0.0).tolist()  # the saddle point is flat
+    [0.0, 0.0, 1.0]
+    >>> round(float(mesh.preset_normals("wave", 0.0, 0.0, 1 / (2 * np.pi))[0]), 12)  # slope 1 along u: 45 degrees
+    -0.707106781187
+    """
+    name = check_choice("height", name, HEIGHT_PRESETS)
+    amp = check_float("amplitude", amplitude, lo=-MAX_COORD, hi=MAX_COORD)
+    return _preset_normals(name, as_float_array("u", u), as_float_array("v", v), amp)
+
+
+def _preset_normals(name: str, u: np.ndarray, v: np.ndarray, amp: float) -> np.ndarray:
+    u, v = np.broadcast_arrays(u, v)
+    k = 2.0 * np.pi
+    if name == "wave":
+        zu, zv = amp * k * np.cos(k * u) * np.cos(k * v), -amp * k * np.sin(k * u) * np.sin(k * v)
+    elif name == "bump":
+        z = _preset("bump", u, v, amp)
+        zu, zv = -z * (u - 0.5) / _BUMP_SIGMA**2, -z * (v - 0.5) / _BUMP_SIGMA**2
+    elif name == "saddle":
+        zu, zv = 4.0 * amp * (2.0 * u - 1.0), -4.0 * amp * (2.0 * v - 1.0)
+    else:
+        zu = zv = np.zeros(u.shape)
+    return _unit(np.stack([-zu, -zv, np.ones(u.shape)], axis=-1))
+
+
+@checked
+def normal_error(
+    x_size: GridSize,
+    y_size: GridSize,
+    height: Height = "wave",
+    amplitude: Amplitude = 0.25,
+    diagonal: Diagonal = "fixed",
+) -> NormalError:
+    """Angles between :func:`grid`'s smooth normals and the exact normals of the height preset (degrees).
+
+    The unit grid of the figure (width = height = 1) with the quads cut as ``diagonal`` says
+    (see :func:`grid`); the exact normals are :func:`preset_normals` at each vertex. Each angle is
+    ``atan2(|a x b|, a . b)``. ``interior_max_deg`` leaves out the border, where a vertex sees
+    triangles on one side only (0 when the grid has no interior vertex). ``diagonal_gap`` says how
+    much the choice changes the shape: at a quad's centre the cut along b-c (lower-right to
+    upper-left) has height ``(z_b + z_c) / 2`` and the cut along a-d ``(z_a + z_d) / 2``; one makes
+    a ridge across the quad where the other makes a valley.
+
+    Examples
+    --------
+    >>> from casteljau.modeling import mesh
+    >>> round(mesh.normal_error(8, 8, "saddle", 0.25)["interior_max_deg"], 9)  # exact inside for a quadratic
+    0.0
+    >>> e = mesh.normal_error(8, 8)  # the wave, A = 0.25, the notes' diagonal
+    >>> round(e["interior_max_deg"], 2), round(mesh.normal_error(8, 8, diagonal="alternate")["interior_max_deg"], 2)
+    (9.18, 7.52)
+    >>> round(mesh.normal_error(64, 64, diagonal="shorter")["interior_max_deg"], 2), round(e["diagonal_gap"], 4)
+    (2.9, 0.0625)
+    """
+    xs, ys = int(x_size), int(y_size)
+    g = _grid(xs, ys, 1.0, 1.0, "ccw", "float", height, float(amplitude), "smooth", diagonal)
+    want = _preset_normals(height, g.uvs[:, 0], g.uvs[:, 1], float(amplitude))
+    ang = np.degrees(np.arctan2(np.linalg.norm(np.cross(g.normals, want), axis=1), np.sum(g.normals * want, axis=1)))
+    inner = ang.reshape(ys + 1, xs + 1)[1:-1, 1:-1]
+    flip = _flip_mask(diagonal, g.vertices, xs, ys)
+    z = g.vertices[:, 2].reshape(ys + 1, xs + 1)
+    return {
+        "max_deg": float(ang.max()),
+        "interior_max_deg": float(inner.max()) if inner.size else 0.0,
+        "mean_deg": float(ang.mean()),
+        "argmax": int(ang.argmax()),
+        "flipped_quads": 0 if flip is None else int(flip.sum()),
+        "diagonal_gap": float(np.abs((z[1:, 1:] + z[:-1, :-1]) - (z[:-1, 1:] + z[1:, :-1])).max() / 2.0),
     }
