@@ -11,7 +11,6 @@ import re
 
 import numpy as np
 import pytest
-import sympy as sp
 from casteljau.modeling import mesh
 from hypothesis import given, settings
 from hypothesis import strategies as st
@@ -60,8 +59,11 @@ def test_shorter_takes_the_shorter_diagonal():
     np.testing.assert_array_equal(flat.faces, mesh.grid(3, 3).faces)
 
 
+@pytest.mark.oracle
 @pytest.mark.parametrize("preset", mesh.HEIGHT_PRESETS)
 def test_preset_normals_against_sympy(preset):
+    import sympy as sp
+
     u, v, a = sp.symbols("u v A")
     z = {"flat": 0 * u, "wave": a * sp.sin(2 * sp.pi * u) * sp.cos(2 * sp.pi * v),
          "bump": a * sp.exp(-((u - sp.Rational(1, 2)) ** 2 + (v - sp.Rational(1, 2)) ** 2) / (2 * sp.Rational(1, 5) ** 2)),
