@@ -525,17 +525,7 @@ def face_normals(vertices: Any, faces: Any, winding: str = "cw") -> np.ndarray:
     True
     """
     v = as_float_array("vertices", vertices, ndim=2, last=3, max_size=3 * (MAX_GRID + 1) ** 2 * 6)
-    try:
-        f = np.asarray(faces)
-    except (TypeError, ValueError) as exc:
-        raise ValueError(f"faces: not an integer array ({exc})") from None
-    if f.ndim != 2 or f.shape[1] != 3:
-        raise ValueError(f"faces: expected shape (F, 3), got {f.shape}")
-    if f.size and not np.issubdtype(f.dtype, np.integer):
-        raise ValueError(f"faces: expected integer indices, got dtype {f.dtype}")
-    f = f.astype(np.intp)
-    if f.size and (f.min() < 0 or f.max() >= len(v)):
-        raise ValueError(f"faces: indices must lie in [0, {len(v) - 1}]")
+    f = _check_faces(faces, len(v))
     winding = check_choice("winding", winding, WINDINGS)
     n = _front_normals(v, f, winding)
     if np.any(np.linalg.norm(n, axis=1) == 0.0):
