@@ -9,7 +9,7 @@ import { readFileSync } from "node:fs";
 import { resolve } from "node:path";
 import { expect, test, type Locator, type Page } from "@playwright/test";
 import { encode, loadSpec, type State } from "../../widgets/kit/spec";
-import { GOLDEN_DEVICES, allDrawn, allReady, alone, settled, settledUrl } from "./helpers";
+import { GOLDEN_DEVICES, allDrawn, allReady, alone, latencies, settled, settledUrl } from "./helpers";
 import { compareCanvas, matchesReference } from "./reference";
 
 const specJson = JSON.parse(readFileSync(resolve(__dirname, "../../widgets/seam/spec.json"), "utf8"));
@@ -66,6 +66,10 @@ test("seam: reference renders as the checkboxes change; counts and seam angle ar
   expect(v.handedness.every((w: number) => w === 1)).toBe(true); // N x T = +z, the direction of v
   await box("Weld the seam's normals").click();
   await toggle("UV checker texture", "welded-frames");
+
+  const lat = (await latencies(page, "seam", 4)).slice().sort((a, b) => a - b);
+  console.log(`seam input-to-paint latencies (ms): ${lat.map((x) => x.toFixed(1)).join(", ")}; median ${lat[Math.floor(lat.length / 2)].toFixed(1)}`);
+  expect(lat.length).toBeGreaterThanOrEqual(4);
 
   // the quad counts from the keyboard: ArrowUp adds one quad around (9 x 4: 50 vertices, 45 positions)
   const around = root.getByLabel("Quads around");
