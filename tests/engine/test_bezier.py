@@ -294,6 +294,86 @@ def test_figure_is_consistent(p, t):
     np.testing.assert_array_equal(f["bbox"], bezier.bounding_box(p))
 
 
+@given(curves(), unit)
+def test_figure_hull_halves_and_hodograph(p, t):
+    f = bezier.figure(p, t, samples=33)
+    n = len(p) - 1
+    left, right = bezier.split(p, t)
+    np.testing.assert_array_equal(f["left"], left)
+    np.testing.assert_array_equal(f["right"], right)
+    np.testing.assert_array_equal(f["hodograph"], bezier.derivative(p))
+    s = f["hodograph_scale"]
+    assert s > 0
+    np.testing.assert_allclose(f["hodograph_polygon"], s * bezier.derivative(p), rtol=1e-15, atol=0)
+    np.testing.assert_allclose(f["hodograph_point"], s * f["tangent"], rtol=1e-15, atol=0)
+    want = s * (bezier.evaluate(bezier.derivative(p), f["basis_ts"]) if n > 1 else np.repeat(p[1:] - p[:1], 33, axis=0))
+    np.testing.assert_allclose(f["hodograph_curve"], want, rtol=1e-12, atol=1e-12)
+    # The scaled hodograph lies in the unit disc (inside its control points' hull).
+    assert np.linalg.norm(f["hodograph_curve"], axis=1).max() <= 1 + 1e-12
+    # The curve (its x, y) lies in the hull of the control points: left of every CCW edge.
+    h = f["hull"]
+    if len(h) >= 3:
+        a, b = h, np.roll(h, -1, axis=0)
+        xy = f["curve"][:, :2]
+        cross = (b[:, 0] - a[:, 0])[:, None] * (xy[None, :, 1] - a[:, 1, None]) - (b[:, 1] - a[:, 1])[:, None] * (xy[None, :, 0] - a[:, 0, None])
+        assert cross.min() >= -1e-9 * scale(p) ** 2
+
+
+generic = st.floats(-1.0, 1.0, allow_nan=False, width=64)
+
+
+@settings(max_examples=200)
+@given(hnp.arrays(np.float64, st.tuples(st.integers(3, 64), st.just(2)), elements=generic, unique=True))
+def test_hull_against_scipy(p):
+    from scipy.spatial import ConvexHull, QhullError
+
+    try:
+        ref = ConvexHull(p)
+    except QhullError:  # (nearly) collinear: Qhull refuses a 2-D hull of zero area
+        return
+    # Qhull keeps a vertex whose turn is below its precision; compare where both are clear-cut.
+    h = bezier.figure(p, 0.5, samples=2)["hull"]
+    want = p[ref.vertices]  # counter-clockwise for 2-D input
+    if len(h) != len(want):
+        # Only where one of the two keeps a vertex whose turn is zero to rounding (Qhull's
+        # precision and the chain's exact "<= 0" test differ there): the other hull is the same
+        # polygon without it.
+        big, small = (h, want) if len(h) > len(want) else (want, h)
+        a, b, c = np.roll(big, 1, axis=0), big, np.roll(big, -1, axis=0)
+        turn = (b[:, 0] - a[:, 0]) * (c[:, 1] - a[:, 1]) - (b[:, 1] - a[:, 1]) * (c[:, 0] - a[:, 0])
+        kept = np.array([any((q == r).all() for r in small) for q in big])
+        assert kept.sum() == len(small) and np.abs(turn[~kept]).max() < 1e-12
+        return
+    start = int(np.lexsort((want[:, 1], want[:, 0]))[0])
+    np.testing.assert_array_equal(h, np.roll(want, -start, axis=0))
+    assert math.isclose(ref.volume, 0.5 * abs(np.sum(h[:, 0] * np.roll(h[:, 1], -1) - np.roll(h[:, 0], -1) * h[:, 1])), rel_tol=1e-12)
+
+
+@pytest.mark.parametrize(
+    ("pts", "want"),
+    [
+        ([[0, 0], [0, 0]], [[0, 0]]),  # all points equal: one point
+        ([[0, 0], [1, 1], [2, 2], [3, 3]], [[0, 0], [3, 3]]),  # collinear: the two ends
+        ([[0, 0], [1, 0], [2, 0], [2, 2], [0, 2], [1, 1]], [[0, 0], [2, 0], [2, 2], [0, 2]]),  # edge point and inner point dropped
+        ([[0.1, 0.1], [0.3, 0.9], [0.7, 0.9], [0.9, 0.1]], [[0.1, 0.1], [0.9, 0.1], [0.7, 0.9], [0.3, 0.9]]),  # the default cubic
+        ([[0.35, 0.15], [0.85, 0.85], [0.1, 0.85], [0.6, 0.15]], [[0.1, 0.85], [0.35, 0.15], [0.6, 0.15], [0.85, 0.85]]),  # crossed polygon
+    ],
+)
+def test_hull_known_answers(pts, want):
+    np.testing.assert_array_equal(bezier.figure(pts, 0.5, samples=2)["hull"], want)
+
+
+def test_hull_of_3d_points_is_that_of_their_xy():
+    f = bezier.figure([[0, 0, 5], [1, 0, -3], [0, 1, 2]], 0.5, samples=2)
+    np.testing.assert_array_equal(f["hull"], [[0, 0], [1, 0], [0, 1]])
+
+
+def test_hodograph_scale_of_a_constant_curve_is_one():
+    f = bezier.figure([[0.5, 0.5], [0.5, 0.5], [0.5, 0.5]], 0.3, samples=3)
+    assert f["hodograph_scale"] == 1.0
+    np.testing.assert_array_equal(f["hodograph_curve"], np.zeros((3, 2)))
+
+
 # --------------------------------------------------------------------------- shapes, caps, extrapolation
 
 
@@ -561,3 +641,23 @@ def test_chapter_which_control_points_move_which_parts_of_the_curve():
         shift = np.linalg.norm(bezier.evaluate(moved, ts) - base, axis=1)
         assert np.all(shift[1:-1] > 0)
         assert (shift[0] > 0) == (i == 0) and (shift[-1] > 0) == (i == 3)
+
+
+def test_chapter_toggles_of_figure_2():
+    # Figure 2 (default cubic, t = 0.5) with its toggles on: the hull is all four control points
+    # (a trapezoid); the split's halves are the table's first and last columns; the hodograph's
+    # control points are 3 (P_{i+1} - P_i) and at t = 0.5 it is (0.93, 0): a horizontal tangent
+    # at the top of the arch.
+    f = bezier.figure([[0.08, 0.15], [0.3, 0.85], [0.7, 0.85], [0.92, 0.15]], 0.5, samples=8)
+    np.testing.assert_allclose(f["hull"], [[0.08, 0.15], [0.92, 0.15], [0.7, 0.85], [0.3, 0.85]], rtol=0, atol=0)
+    np.testing.assert_allclose(f["left"], [[0.08, 0.15], [0.19, 0.5], [0.345, 0.675], [0.5, 0.675]], rtol=0, atol=1e-15)
+    np.testing.assert_allclose(f["right"], [[0.5, 0.675], [0.655, 0.675], [0.81, 0.5], [0.92, 0.15]], rtol=0, atol=1e-15)
+    np.testing.assert_allclose(f["hodograph"], [[0.66, 2.1], [1.2, 0], [0.66, -2.1]], rtol=0, atol=1e-15)
+    np.testing.assert_allclose(f["tangent"], [0.93, 0], rtol=0, atol=1e-15)
+    # Dragging P1 into the triangle P0 P2 P3 takes it off the hull; the curve stays inside.
+    moved = bezier.figure([[0.08, 0.15], [0.5, 0.5], [0.7, 0.85], [0.92, 0.15]], 0.5, samples=65)
+    np.testing.assert_allclose(moved["hull"], [[0.08, 0.15], [0.92, 0.15], [0.7, 0.85]], rtol=0, atol=0)
+    a, b = moved["hull"], np.roll(moved["hull"], -1, axis=0)
+    xy = moved["curve"]
+    cross = (b[:, 0] - a[:, 0])[:, None] * (xy[None, :, 1] - a[:, 1, None]) - (b[:, 1] - a[:, 1])[:, None] * (xy[None, :, 0] - a[:, 0, None])
+    assert cross.min() >= 0

@@ -110,6 +110,14 @@ export interface BezierFigure {
   basis: NDArray;
   basis_at_t: NDArray;
   bbox: NDArray;
+  hull: NDArray;
+  left: NDArray;
+  right: NDArray;
+  hodograph: NDArray;
+  hodograph_scale: number;
+  hodograph_polygon: NDArray;
+  hodograph_curve: NDArray;
+  hodograph_point: NDArray;
 }
 
 /** What :func:`flatten` returns (see there). (casteljau.curves.bezier.Flattening) */

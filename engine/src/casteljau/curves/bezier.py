@@ -147,6 +147,14 @@ class BezierFigure(TypedDict):
     basis: NDArray
     basis_at_t: NDArray
     bbox: NDArray
+    hull: NDArray
+    left: NDArray
+    right: NDArray
+    hodograph: NDArray
+    hodograph_scale: float
+    hodograph_polygon: NDArray
+    hodograph_curve: NDArray
+    hodograph_point: NDArray
 
 
 class Flattening(TypedDict):
@@ -175,9 +183,10 @@ def _bernstein_work(n: int, ts: Any, **_: Any) -> float:
 
 
 def _figure_work(points: np.ndarray, samples: int = 128, **_: Any) -> float:
-    """Work of :func:`figure`: curve, trace and basis at ``samples`` t, plus the bounding box."""
+    """Work of :func:`figure`: curve, trace, hodograph and basis at ``samples`` t, plus the
+    bounding box (the split and the hull are O(m^2) and O(m log m), far below that)."""
     m, d = points.shape
-    return float(samples) * m * (2 * (3 + 2 * d) + 4) + _bbox_work(points)
+    return float(samples) * m * (3 * (3 + 2 * d) + 4) + _bbox_work(points)
 
 
 def _bbox_work(points: np.ndarray, **_: Any) -> float:
@@ -289,6 +298,33 @@ def _split_many(coef: np.ndarray, t: float) -> tuple[np.ndarray, np.ndarray]:
         left[:, k] = cur[:, 0]
         right[:, m - 1 - k] = cur[:, -1]
     return left, right
+
+
+def _hull(xy: np.ndarray) -> np.ndarray:
+    """Convex hull of 2-D points (m, 2) -> (k, 2): Andrew's monotone chain (A. M. Andrew, "Another
+    efficient algorithm for convex hulls in two dimensions", Inf. Process. Lett. 9, 1979).
+
+    Counter-clockwise, starting at the smallest (x, y) point, without repeated or collinear
+    points; all points equal -> that one point, all collinear -> the two extreme points.
+    No validation.
+    """
+    pts = np.unique(xy, axis=0)  # sorted by x, then y; duplicates removed
+    if len(pts) <= 2:
+        return pts
+
+    def cross(o: np.ndarray, a: np.ndarray, b: np.ndarray) -> float:
+        return float((a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]))
+
+    def chain(seq: np.ndarray) -> list[np.ndarray]:
+        out: list[np.ndarray] = []
+        for p in seq:
+            while len(out) >= 2 and cross(out[-2], out[-1], p) <= 0.0:
+                out.pop()
+            out.append(p)
+        return out
+
+    lower, upper = chain(pts), chain(pts[::-1])
+    return np.array(lower[:-1] + upper[:-1])
 
 
 def _bernstein(n: int, ts: np.ndarray) -> np.ndarray:
@@ -608,7 +644,18 @@ def figure(points: Points, t: Param, samples: Samples = 128) -> BezierFigure:
     * ``"basis_ts"``: (samples,), those t; ``"basis"``: (n+1, samples), the
       Bernstein basis there; ``"basis_at_t"``: (n+1,), the basis at t (the
       weights of the control points in B(t));
-    * ``"bbox"``: (2, d), the tight bounding box (see :func:`bounding_box`).
+    * ``"bbox"``: (2, d), the tight bounding box (see :func:`bounding_box`);
+    * ``"hull"``: (k, 2), the convex hull of the control points (of their x, y, the plane
+      the figure draws; exact for d = 2), counter-clockwise from the smallest (x, y), no
+      collinear vertices (Andrew's monotone chain; the curve lies inside it);
+    * ``"left"``, ``"right"``: (n+1, d) each, the control points of the two halves of the
+      split at t (see :func:`split`);
+    * ``"hodograph"``: (n, d), the control points of B' (see :func:`derivative`);
+      ``"hodograph_scale"``: s = 1 / max_i |n (P_(i+1) - P_i)| (1 if they are all zero), so
+      the scaled hodograph lies in the unit disc (it lies in its control points' hull);
+      ``"hodograph_polygon"`` (n, d), ``"hodograph_curve"`` (samples, d) and
+      ``"hodograph_point"`` (d,): s times the hodograph's control points, B' at the
+      ``samples`` t, and B'(t), for drawing in a panel of radius 1 around the origin.
 
     Examples
     --------
@@ -617,23 +664,39 @@ def figure(points: Points, t: Param, samples: Samples = 128) -> BezierFigure:
     (2, [1.0, 1.0], [2.0, 0.0])
     >>> out["curve"].shape, out["basis"].shape, out["basis_at_t"].tolist()
     ((5, 2), (3, 5), [0.25, 0.5, 0.25])
+    >>> out["hull"].tolist(), out["left"].tolist(), out["right"].tolist()
+    ([[0.0, 0.0], [2.0, 0.0], [1.0, 2.0]], [[0.0, 0.0], [0.5, 1.0], [1.0, 1.0]], [[1.0, 1.0], [1.5, 1.0], [2.0, 0.0]])
+    >>> out["hodograph"].tolist(), round(out["hodograph_scale"] * 20**0.5, 12), out["hodograph_point"].tolist()
+    ([[2.0, 4.0], [2.0, -4.0]], 1.0, [0.4472135954999579, 0.0])
     """
     pts, tt, m = points, t, samples
     n = pts.shape[0] - 1
     levels = _levels(pts, tt)
     hodo = n * np.diff(pts, axis=0)
     ts = np.linspace(0.0, 1.0, m)
+    tangent = _eval(hodo, np.array([tt]))[0]
+    left, right = _split_many(pts[None], tt)
+    top = float(np.max(np.linalg.norm(hodo, axis=1)))
+    scale = 1.0 / top if top > 0.0 else 1.0
     return {
         "degree": int(n),
         "levels": levels,
         "point": levels[-1][0].copy(),
-        "tangent": _eval(hodo, np.array([tt]))[0],
+        "tangent": tangent,
         "curve": _eval(pts, ts),
         "trace": _eval(pts, ts * tt),
         "basis_ts": ts,
         "basis": _bernstein(n, ts),
         "basis_at_t": _bernstein(n, np.array([tt]))[:, 0],
         "bbox": _bbox(pts),
+        "hull": _hull(pts[:, :2]),
+        "left": left[0],
+        "right": right[0],
+        "hodograph": hodo,
+        "hodograph_scale": scale,
+        "hodograph_polygon": scale * hodo,
+        "hodograph_curve": scale * _eval(hodo, ts),
+        "hodograph_point": scale * tangent,
     }
 
 
