@@ -46,8 +46,8 @@ def test_every_widget_folder_is_complete():
 
 def test_page_attributes_override_the_defaults():
     spec = widget_spec.load("bezier")
-    state = widget_spec.defaults(spec, {"data-points": "[[0,0],[1,1]]", "data-t": "0.25", "data-basis": "false"})
-    assert state == {"points": [[0, 0], [1, 1]], "t": 0.25, "basis": False}
+    state = widget_spec.defaults(spec, {"data-points": "[[0,0],[1,1]]", "data-t": "0.25", "data-basis": "false", "data-hull": "true"})
+    assert state == {"points": [[0, 0], [1, 1]], "t": 0.25, "basis": False, "hull": True, "halves": False, "hodograph": False}
     # Malformed attributes keep the spec's defaults (as kit/spec.ts does).
     state = widget_spec.defaults(spec, {"data-points": "[[0,0]]", "data-t": "x", "data-basis": "maybe"})
     assert state == {name: f["default"] for name, f in spec["fields"].items()}
@@ -73,6 +73,27 @@ def test_bezier_fallback_draws_the_engine_answer_in_the_spec_viewbox(lang, tmp_p
     assert ctx.t("fallback.note") in out
     ctx_off = hooks.FallbackContext("bezier", {**attrs, "data-basis": "false"}, lang, _Page(), tmp_path)
     assert "cj-basis" not in hooks._fallback("bezier").render(ctx_off)
+
+
+@pytest.mark.parametrize("lang", ["zh", "en"])
+def test_bezier_fallback_draws_the_toggles_when_on(lang, tmp_path):
+    attrs = {"data-points": "[[0.08,0.15],[0.3,0.85],[0.7,0.85],[0.92,0.15]]", "data-t": "0.5", "data-basis": "false"}
+    render = hooks._fallback("bezier").render
+    off = render(hooks.FallbackContext("bezier", attrs, lang, _Page(), tmp_path))
+    assert "cj-hull" not in off and "cj-half" not in off and "cj-hodo" not in off
+    on = {**attrs, "data-hull": "true", "data-halves": "true", "data-hodograph": "true"}
+    ctx = hooks.FallbackContext("bezier", on, lang, _Page(), tmp_path)
+    out = render(ctx)
+    fig = bezier.figure(points=ctx.state["points"], t=0.5, samples=ctx.spec["view"]["samples"])
+    # The hull polygon is the engine's, vertex for vertex; each half has its n+1 control points.
+    hull = re.search(r'<polygon class="cj-hull" points="([^"]+)"', out).group(1)
+    np.testing.assert_allclose([[float(v) for v in q.split(",")] for q in hull.split()], fig["hull"], atol=1e-5)
+    assert out.count('<circle class="cj-half cj-half-left"') == 4 and out.count('<circle class="cj-half cj-half-right"') == 4
+    assert out.count('class="cj-hodo-dot"') == 3
+    x, y, w, h = ctx.spec["view"]["hodoViewBox"]
+    assert f'class="cj-svg2d cj-hodo" viewBox="{x} {y} {w} {h}"' in out
+    # The caption prints B'(0.5) = (0.930, 0.000) (tests/engine/test_bezier.py::test_chapter_toggles_of_figure_2).
+    assert "(0.930, 0.000)" in out
 
 
 def test_palette_rules_set_custom_properties_only():

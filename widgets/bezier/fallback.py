@@ -2,7 +2,8 @@
 
 Same classes, viewBox and drawing constants (spec.json) as the live figure (index.ts), so the
 live figure replaces it without a jump; the basis plot is drawn as the live uPlot one is (axes,
-ticks, legend with the weights at t, the marker at t).
+ticks, legend with the weights at t, the marker at t). The toggles (convex hull, the split's
+halves, the hodograph panel) are drawn when the state has them on.
 """
 
 from __future__ import annotations
@@ -28,9 +29,17 @@ def render(ctx) -> str:
         f'<figure class="cj-fallback"><svg class="cj-svg2d cj-bezier" viewBox="{x0} {y0} {w} {h}" style="aspect-ratio: {w} / {h}" '
         f'role="img" aria-label="{html.escape(ctx.t("fallback", t=t))}" xmlns="http://www.w3.org/2000/svg">',
         '<g transform="scale(1,-1)">',
-        f'<polyline class="cj-curve" points="{_pts(fig["curve"])}"/>',
-        '<g class="cj-levels">',
     ]
+    if s["hull"]:
+        parts.append(f'<polygon class="cj-hull" points="{_pts(fig["hull"])}"/>')
+    parts.append(f'<polyline class="cj-curve" points="{_pts(fig["curve"])}"/>')
+    if s["halves"]:
+        parts.append('<g class="cj-halves">')
+        for cls, half in (("cj-half cj-half-left", fig["left"]), ("cj-half cj-half-right", fig["right"])):
+            parts.append(f'<polyline class="{cls}" points="{_pts(half)}"/>')
+            parts += [f'<circle class="{cls}" cx="{x:.5g}" cy="{y:.5g}" r="{view["pointRadius"]}"/>' for x, y in half[:, :2]]
+        parts.append("</g>")
+    parts.append('<g class="cj-levels">')
     for k, lv in enumerate(levels[:-1]):
         cls = f"cj-level cj-level-{min(k, view['levelClasses'] - 1)}"
         parts.append(f'<polyline class="{cls}" points="{_pts(lv)}"/>')
@@ -46,10 +55,34 @@ def render(ctx) -> str:
     parts.append('</g></g><g class="cj-labels">')
     parts += [f'<text class="cj-label" x="{x + off:.5g}" y="{-y - off:.5g}">P{i}</text>' for i, (x, y) in enumerate(levels[0][:, :2])]
     parts.append("</g></svg>")
+    if s["hodograph"]:
+        parts.append(_hodograph(ctx, fig, t))
     if s["basis"]:
         parts.append(_basis_plot(ctx, fig, t))
     parts.append(f'<figcaption class="cj-hint">{html.escape(ctx.t("fallback.note"))}</figcaption></figure>')
     return "".join(parts)
+
+
+def _hodograph(ctx, fig, t: float) -> str:
+    """The hodograph panel as the live figure draws it: axes, scaled control polygon and curve, B'(t)."""
+    view = ctx.spec["view"]
+    x0, y0, w, h = view["hodoViewBox"]
+    hp, (px, py) = fig["hodograph_polygon"], fig["hodograph_point"][:2]
+    out = [
+        f'<svg class="cj-svg2d cj-hodo" viewBox="{x0} {y0} {w} {h}" style="aspect-ratio: {w} / {h}" role="img" '
+        f'aria-label="{html.escape(ctx.t("fallbackHodo", t=t))}" xmlns="http://www.w3.org/2000/svg"><g transform="scale(1,-1)">',
+        f'<line class="cj-hodo-axis" x1="{x0}" x2="{x0 + w}" y1="0" y2="0"/><line class="cj-hodo-axis" x1="0" x2="0" y1="{y0}" y2="{y0 + h}"/>',
+        f'<polyline class="cj-hodo-polygon" points="{_pts(hp)}"/>',
+        f'<polyline class="cj-hodo-curve" points="{_pts(fig["hodograph_curve"])}"/>',
+        '<g class="cj-hodo-dots">',
+    ]
+    out += [f'<circle class="cj-hodo-dot" cx="{x:.5g}" cy="{y:.5g}" r="{view["hodoDotRadius"]}"/>' for x, y in hp[:, :2]]
+    out.append(f'</g><line class="cj-hodo-arrow" x1="0" y1="0" x2="{px:.5g}" y2="{py:.5g}"/>')
+    out.append(f'<circle class="cj-hodo-point" r="{view["hodoPointRadius"]}" cx="{px:.5g}" cy="{py:.5g}"/></g></svg>')
+    tx, ty = fig["tangent"][:2]
+    caption = ctx.t("hodoScale", s=f'{fig["hodograph_scale"]:.3g}', x=f"{tx:.3f}", y=f"{ty:.3f}")
+    out.append(f'<p class="cj-hodo-caption">{html.escape(caption)}</p>')
+    return "".join(out)
 
 
 def _basis_plot(ctx, fig, t: float) -> str:
