@@ -13,6 +13,7 @@ Pomax, *A Primer on Bezier Curves*, "Canonical form" section.
 from __future__ import annotations
 
 import math
+import re
 
 import numpy as np
 import pytest
@@ -364,3 +365,138 @@ def test_g1_survives_stretching_a_handle_c1_only_at_the_interval_ratio(k, h1):
     assert f["g1"]
     assert f["c1"] == (abs(k - h1) <= 1e-9 * max(k, h1))
     assert f["speed_ratio"] == pytest.approx(k / h1, rel=1e-12)
+
+
+def _join_steps(f):
+    """The steps at the join of the linked plots: (speed after - before, direction after - before)."""
+    m = len(f["u"]) // 2
+    assert f["u"][m - 1] == f["u"][m] == f["joint"]
+    return f["speed"][m] - f["speed"][m - 1], f["direction_deg"][m] - f["direction_deg"][m - 1]
+
+
+@settings(max_examples=40, deadline=None)
+@given(st.lists(st.tuples(st.floats(0, 1), st.floats(0, 1)), min_size=7, max_size=7), st.floats(0.25, 4.0), st.floats(0.25, 4.0))
+def test_join_velocity_samples_are_the_hodographs_over_the_global_parameter(p, h0, h1):
+    p = np.array(p)
+    f = bezier.join_figure(p, [h0, h1], samples=33)
+    ts = np.linspace(0, 1, 33)
+    np.testing.assert_allclose(f["u"], np.concatenate([h0 * ts, h0 + h1 * ts]), rtol=0, atol=1e-15)
+    np.testing.assert_allclose(f["u_fraction"], f["u"] / (h0 + h1), rtol=1e-15, atol=0)
+    vel = np.concatenate([bezier.evaluate(bezier.derivative(p[:4]), ts) / h0, bezier.evaluate(bezier.derivative(p[3:]), ts) / h1])
+    np.testing.assert_allclose(f["speed"], np.linalg.norm(vel, axis=1), rtol=1e-12, atol=1e-12)
+    # Where the velocity is clearly non-zero, the direction is its angle (mod 360).
+    ok = np.linalg.norm(vel, axis=1) > 1e-6
+    d = np.radians(f["direction_deg"][ok])
+    np.testing.assert_allclose(np.c_[np.cos(d), np.sin(d)], vel[ok] / np.linalg.norm(vel[ok], axis=1)[:, None], atol=1e-9)
+    assert f["speed_range"][0] == 0 and f["speed"].max() <= f["speed_range"][1]
+    assert f["direction_range"][0] < f["direction_deg"].min() and f["direction_deg"].max() < f["direction_range"][1]
+
+
+def test_join_velocity_against_finite_differences_of_the_positions():
+    # An independent check: d/du of the sampled positions (central differences, step 1e-6 in u).
+    p, h0, h1 = np.array(JOIN), 1.0, 2.0
+    f = bezier.join_figure(p, [h0, h1], samples=9)
+    du = 1e-6
+    for k, u in enumerate(f["u"]):
+        first = k < 9
+        q, h, t = (p[:4], h0, u / h0) if first else (p[3:], h1, (u - h0) / h1)
+        a, b = max(t - du / h, 0.0), min(t + du / h, 1.0)
+        v = (bezier.evaluate(q, b) - bezier.evaluate(q, a)) / ((b - a) * h)
+        assert np.linalg.norm(v) == pytest.approx(f["speed"][k], rel=1e-4)
+
+
+def test_join_plots_show_the_chapter_cases():
+    # G1 but not C1 (the default, ratio 2): the speed steps from 0.45 to 0.9, the direction does not.
+    f = bezier.join_figure(JOIN)
+    m = len(f["u"]) // 2
+    assert f["speed"][m - 1] == pytest.approx(0.45, abs=1e-12) and f["speed"][m] == pytest.approx(0.9, abs=1e-12)
+    ds, da = _join_steps(f)
+    assert ds == pytest.approx(0.45, abs=1e-12) and da == pytest.approx(0.0, abs=1e-9)
+    # C1 (h1 = 2): neither steps.
+    ds, da = _join_steps(bezier.join_figure(JOIN, [1.0, 2.0]))
+    assert ds == pytest.approx(0.0, abs=1e-12) and da == pytest.approx(0.0, abs=1e-9)
+    # C0 but not G1 (Q1 lifted by 0.01): the direction steps by the engine's angle, counter-clockwise.
+    bent = [q if i != 4 else [0.8, 0.61] for i, q in enumerate(JOIN)]
+    f = bezier.join_figure(bent)
+    assert _join_steps(f)[1] == pytest.approx(f["angle_deg"], abs=1e-9)
+    assert f["angle_deg"] == pytest.approx(1.909152432996, abs=1e-9)
+    # A zero-length handle (P2 = S): the speed falls to 0 at the join; the direction stays finite.
+    zero = [q if i != 2 else [0.5, 0.6] for i, q in enumerate(JOIN)]
+    f = bezier.join_figure(zero)
+    m = len(f["u"]) // 2
+    assert f["speed"][m - 1] == 0.0 and np.isfinite(f["direction_deg"]).all()
+
+
+# --------------------------------------------------------------------------- the cubic quarter circle
+
+
+def _dense_radial_error(kappa, n=400_001):
+    """r(t) - 1 on a dense grid, through bezier.evaluate (an oracle independent of the root finding)."""
+    xy = bezier.evaluate([[1, 0], [1, kappa], [kappa, 1], [0, 1]], np.linspace(0, 1, n))
+    return np.hypot(xy[:, 0], xy[:, 1]) - 1
+
+
+def test_circle_midpoint_kappa_puts_the_midpoint_on_the_circle():
+    # sympy: B(1/2) = ((4 + 3k) / 8)(1, 1) has length 1 exactly when k = 4 (sqrt 2 - 1) / 3.
+    import sympy as sp
+
+    k = sp.symbols("k", positive=True)
+    sol = sp.solve(sp.Eq(2 * ((4 + 3 * k) / 8) ** 2, 1), k)
+    assert sol == [sp.Rational(4, 3) * (sp.sqrt(2) - 1)]
+    assert bezier.KAPPA_MIDPOINT == pytest.approx(float(sol[0]), abs=2 * np.finfo(float).eps)
+    f = bezier.circle_figure()
+    assert abs(f["error_at_half"]) < 1e-15
+    # Every point is on or outside the circle; the largest error is 2.7253e-4.
+    e = _dense_radial_error(bezier.KAPPA_MIDPOINT)
+    assert e.min() > -1e-15 and f["min_error"] > -1e-15
+    assert f["max_error"] == pytest.approx(e.max(), abs=1e-12)
+    assert f["max_error"] == pytest.approx(2.7253e-4, abs=5e-9)
+
+
+def test_circle_minimax_kappa_is_the_smallest_max_error():
+    # scipy: minimize the largest |r(t) - 1| on a dense grid over kappa; the engine's constant
+    # agrees, its error equioscillates (+e, -e), and it beats the midpoint choice.
+    from scipy.optimize import minimize_scalar
+
+    t = np.linspace(0, 1, 20_001)
+    basis = np.stack([(1 - t) ** 3, 3 * (1 - t) ** 2 * t, 3 * (1 - t) * t**2, t**3])
+
+    def worst(k):
+        xy = basis.T @ np.array([[1, 0], [1, k], [k, 1], [0, 1]])
+        return np.abs(np.hypot(xy[:, 0], xy[:, 1]) - 1).max()
+
+    best = minimize_scalar(worst, bounds=(0.55, 0.553), method="bounded", options={"xatol": 1e-12})
+    assert bezier.KAPPA_MINIMAX == pytest.approx(best.x, abs=1e-7)
+    f = bezier.circle_figure(bezier.KAPPA_MINIMAX)
+    assert f["max_error"] == pytest.approx(-f["min_error"], rel=1e-9)
+    assert f["max_abs_error"] == pytest.approx(1.9608e-4, abs=5e-9)
+    e = _dense_radial_error(bezier.KAPPA_MINIMAX)
+    assert f["max_error"] == pytest.approx(e.max(), abs=1e-12) and f["min_error"] == pytest.approx(e.min(), abs=1e-12)
+    # The chapter: "about 28% less" than the midpoint choice's 2.725e-4; both well below a pixel
+    # on a circle of radius 1000 px (0.27 px and 0.20 px).
+    mid = bezier.circle_figure(bezier.KAPPA_MIDPOINT)["max_abs_error"]
+    assert round(1 - f["max_abs_error"] / mid, 2) == 0.28
+    assert round(1000 * mid, 2) == 0.27 and round(1000 * f["max_abs_error"], 2) == 0.2
+    for k in (bezier.KAPPA_MINIMAX - 1e-6, bezier.KAPPA_MINIMAX + 1e-6, bezier.KAPPA_MIDPOINT):
+        assert bezier.circle_figure(k)["max_abs_error"] > f["max_abs_error"]
+
+
+@settings(max_examples=30, deadline=None)
+@given(st.floats(0.5, 0.6))
+def test_circle_figure_samples_and_extremes(k):
+    f = bezier.circle_figure(k, samples=65)
+    np.testing.assert_allclose(f["curve"], bezier.evaluate(f["points"], f["ts"]), rtol=0, atol=1e-15)
+    np.testing.assert_allclose(f["error"], np.hypot(*f["curve"].T) - 1, rtol=0, atol=1e-15)
+    np.testing.assert_allclose(np.hypot(*f["arc"].T), 1, atol=1e-15)
+    # The exact extremes bound every sample and are reached on a dense grid.
+    e = _dense_radial_error(k, 100_001)
+    assert f["min_error"] - 1e-15 <= f["error"].min() and f["error"].max() <= f["max_error"] + 1e-15
+    assert f["max_error"] == pytest.approx(e.max(), abs=1e-10) and f["min_error"] == pytest.approx(e.min(), abs=1e-10)
+    lo, hi = f["error_range"]
+    assert lo == -hi and hi >= f["max_abs_error"]
+
+
+@pytest.mark.parametrize(("args", "message"), [((0.4,), "kappa: must be in [0.5, 0.6]"), ((float("nan"),), "kappa: "), ((0.55, 1), "samples: must be in [2, 4096]")])
+def test_circle_figure_refuses_bad_input(args, message):
+    with pytest.raises(ValueError, match="^" + re.escape(message)):
+        bezier.circle_figure(*args)

@@ -89,6 +89,22 @@ export interface AxisAngleRodriguesDecomposition {
   v_rot: NDArray;
 }
 
+/** What :func:`circle_figure` returns (see there). (casteljau.curves.bezier.CircleFigure) */
+export interface BezierCircleFigure {
+  points: NDArray;
+  curve: NDArray;
+  arc: NDArray;
+  ts: NDArray;
+  error: NDArray;
+  max_error: number;
+  min_error: number;
+  max_abs_error: number;
+  error_at_half: number;
+  error_range: NDArray;
+  kappa_midpoint: number;
+  kappa_minimax: number;
+}
+
 /** What :func:`cubic_shape` returns (see there). (casteljau.curves.bezier.CubicShape) */
 export interface BezierCubicShape {
   kind: string;
@@ -142,6 +158,13 @@ export interface BezierJoinFigure {
   g1: boolean;
   c1: boolean;
   zero_handle: boolean;
+  u: NDArray;
+  u_fraction: NDArray;
+  speed: NDArray;
+  direction_deg: NDArray;
+  speed_range: NDArray;
+  direction_range: NDArray;
+  joint: number;
 }
 
 /** What :func:`shape_figure` returns (see there). (casteljau.curves.bezier.ShapeFigure) */
@@ -1413,6 +1436,11 @@ export interface EngineCalls {
   "bezier.join_figure": {
     args: { points: number[][]; intervals?: number[]; samples?: number };
     result: BezierJoinFigure;
+  };
+  /** casteljau.curves.bezier:circle_figure(kappa?, samples?) */
+  "bezier.circle_figure": {
+    args: { kappa?: number; samples?: number };
+    result: BezierCircleFigure;
   };
   /** casteljau.modeling.mesh:figure(x_size, y_size, amplitude?, height?, winding?, normals?, uv_division?, normal_length?) */
   "mesh.figure": {

@@ -36,7 +36,7 @@ Conventions:
 Browser entry points (see ``casteljau.registry``): ``figure``, ``evaluate``,
 ``de_casteljau``, ``bernstein``, ``split``, ``derivative``, ``elevate``,
 ``bounding_box``, ``flatten``, ``arc_length``, ``arc_length_param``, ``speed_figure``,
-``cubic_shape``, ``shape_figure``, ``rational_evaluate``, ``join_figure``.
+``cubic_shape``, ``shape_figure``, ``rational_evaluate``, ``join_figure``, ``circle_figure``.
 """
 
 from __future__ import annotations
@@ -50,6 +50,9 @@ from casteljau.api import ArrayLike, MaxSize, NDArray, Range, Shape, checked, co
 
 __all__ = [
     "BezierFigure",
+    "CircleFigure",
+    "KAPPA_MIDPOINT",
+    "KAPPA_MINIMAX",
     "CubicShape",
     "Flattening",
     "JoinFigure",
@@ -73,6 +76,7 @@ __all__ = [
     "figure",
     "flatten",
     "join_figure",
+    "circle_figure",
     "rational_evaluate",
     "shape_figure",
     "speed_figure",
@@ -97,6 +101,7 @@ __browser__ = [
     "shape_figure",
     "rational_evaluate",
     "join_figure",
+    "circle_figure",
 ]
 
 #: Most control points a curve may have (degree <= 63).
@@ -1205,6 +1210,28 @@ class JoinFigure(TypedDict):
     g1: bool
     c1: bool
     zero_handle: bool
+    u: NDArray
+    u_fraction: NDArray
+    speed: NDArray
+    direction_deg: NDArray
+    speed_range: NDArray
+    direction_range: NDArray
+    joint: float
+
+
+def _directions(v: np.ndarray, tiny: float) -> np.ndarray:
+    """Direction angles in degrees of velocities v (N, 2) along a path, unwrapped so that they
+    change continuously (numpy.unwrap); where |v| <= tiny the direction is undefined and the
+    nearest earlier defined sample's angle is kept (the first ones take the first defined one;
+    all zero -> 0). No validation."""
+    ok = np.hypot(v[:, 0], v[:, 1]) > tiny
+    if not ok.any():
+        return np.zeros(len(v))
+    idx = np.where(ok, np.arange(len(v)), -1)
+    idx = np.maximum.accumulate(idx)
+    idx[idx < 0] = int(np.argmax(ok))
+    ang = np.arctan2(v[:, 1], v[:, 0])[idx]
+    return np.degrees(np.unwrap(ang))
 
 
 @checked
@@ -1225,7 +1252,20 @@ def join_figure(points: JoinPoints, intervals: Intervals = (1.0, 1.0), samples: 
 
     Returns the two sampled curves ``"first"``, ``"second"`` (samples, 2), the velocities
     ``"tangent_in"``, ``"tangent_out"``, ``"speed_ratio"`` = |out| / |in| (0 when |in| = 0),
-    ``"angle_deg"`` between them (0 when one is zero), and the flags.
+    ``"angle_deg"`` between them (0 when one is zero), and the flags. For the linked plots,
+    the velocity across the join over the global parameter u in [0, h0 + h1] (the first piece
+    on [0, h0], the second on [h0, h0 + h1]; ``"joint"`` = h0):
+
+    * ``"u"`` (2 samples,): ``h0 t`` then ``h0 + h1 t`` at ``samples`` evenly spaced t, so u =
+      h0 appears twice (the end of the first piece, then the start of the second): a jump at
+      the join is drawn as a vertical step; ``"u_fraction"`` = u / (h0 + h1), the same in [0, 1];
+    * ``"speed"`` (2 samples,): |B'(t)| / h0, then |C'(t)| / h1;
+    * ``"direction_deg"`` (2 samples,): the velocity's angle atan2(vy, vx) in degrees, unwrapped
+      along the whole path (so a G1 join shows no step; a corner shows a step by the signed
+      turn, of magnitude ``angle_deg``); where the velocity is zero (a zero-length handle,
+      a cusp) the angle of the sample before is kept;
+    * ``"speed_range"`` = [0, 1.1 max speed] (1 if all zero) and ``"direction_range"`` = [min
+      - 10, max + 10] degrees: y ranges for the two plots.
 
     Examples
     --------
@@ -1234,6 +1274,8 @@ def join_figure(points: JoinPoints, intervals: Intervals = (1.0, 1.0), samples: 
     (True, False, 2.0)
     >>> join_figure([[0, 0], [0.2, 0.4], [0.35, 0.6], [0.5, 0.6], [0.8, 0.6], [0.9, 0.3], [1, 0]], [1, 2])["c1"]
     True
+    >>> f["u"].tolist(), f["speed"][3:5].round(12).tolist(), f["direction_deg"][3:5].round(12).tolist()
+    ([0.0, 0.3333333333333333, 0.6666666666666666, 1.0, 1.0, 1.3333333333333333, 1.6666666666666665, 2.0], [0.45, 0.9], [0.0, 0.0])
     """
     pts = points
     h0, h1 = float(intervals[0]), float(intervals[1])
@@ -1253,6 +1295,10 @@ def join_figure(points: JoinPoints, intervals: Intervals = (1.0, 1.0), samples: 
     sp_in, sp_out = math.hypot(*v_in), math.hypot(*v_out)
     c1 = g1 and abs(sp_out - sp_in) <= _JOIN_EPS * max(sp_in, sp_out)
     ts = np.linspace(0.0, 1.0, samples)
+    vel = np.concatenate([_eval(3.0 * np.diff(pts[:4], axis=0), ts) / h0, _eval(3.0 * np.diff(pts[3:], axis=0), ts) / h1])
+    speed = np.hypot(vel[:, 0], vel[:, 1])
+    direction = _directions(vel, _JOIN_EPS * float(speed.max()))
+    top = float(speed.max())
     return {
         "first": _eval(pts[:4], ts),
         "second": _eval(pts[3:], ts),
@@ -1264,4 +1310,107 @@ def join_figure(points: JoinPoints, intervals: Intervals = (1.0, 1.0), samples: 
         "g1": bool(g1),
         "c1": bool(c1),
         "zero_handle": bool(zero),
+        "u": np.concatenate([h0 * ts, h0 + h1 * ts]),
+        "u_fraction": np.concatenate([h0 * ts, h0 + h1 * ts]) / (h0 + h1),
+        "speed": speed,
+        "direction_deg": direction,
+        "speed_range": np.array([0.0, 1.1 * top if top > 0.0 else 1.0]),
+        "direction_range": np.array([float(direction.min()) - 10.0, float(direction.max()) + 10.0]),
+        "joint": h0,
+    }
+
+
+# --------------------------------------------------------------------------- the cubic quarter circle
+
+#: kappa = 4 (sqrt 2 - 1) / 3: the cubic (1, 0), (1, kappa), (kappa, 1), (0, 1) passes through the
+#: circle's point at 45 degrees at t = 1/2 (B(1/2) = ((4 + 3 kappa) / 8)(1, 1) = (1/sqrt 2)(1, 1)).
+KAPPA_MIDPOINT = 4.0 * (math.sqrt(2.0) - 1.0) / 3.0
+#: The kappa whose largest radial error |r(t) - 1| is smallest (the error equioscillates: +e, -e,
+#: +e); tests/engine/test_bezier_shape_length.py recomputes it by minimizing that error.
+KAPPA_MINIMAX = 0.5519150244935106
+
+#: A circle-figure kappa.
+Kappa = Annotated[float, Range(0.5, 0.6)]
+
+
+class CircleFigure(TypedDict):
+    """What :func:`circle_figure` returns (see there)."""
+
+    points: NDArray
+    curve: NDArray
+    arc: NDArray
+    ts: NDArray
+    error: NDArray
+    max_error: float
+    min_error: float
+    max_abs_error: float
+    error_at_half: float
+    error_range: NDArray
+    kappa_midpoint: float
+    kappa_minimax: float
+
+
+def _radius_extremes(pts: np.ndarray) -> tuple[float, float]:
+    """Largest and smallest r(t) - 1 over [0, 1] for a planar cubic: |B(t)|^2 is a polynomial
+    of degree 6, so its extremes lie at t = 0, 1 and the real roots in [0, 1] of its degree-5
+    derivative (numpy.roots). No validation."""
+    # Power-basis coefficients of x(t), y(t) (highest first): B = sum_k M_k t^k.
+    m = np.array([[-1, 3, -3, 1], [3, -6, 3, 0], [-3, 3, 0, 0], [1, 0, 0, 0]], dtype=float)
+    cx, cy = m @ pts[:, 0], m @ pts[:, 1]
+    r2 = np.polyadd(np.polymul(cx, cx), np.polymul(cy, cy))
+    roots = np.roots(np.polyder(r2))
+    real = roots[np.abs(roots.imag) <= 1e-9].real
+    cand = np.concatenate([[0.0, 1.0], real[(real >= 0.0) & (real <= 1.0)]])
+    err = np.sqrt(np.polyval(r2, cand)) - 1.0
+    return float(err.max()), float(err.min())
+
+
+@checked
+def circle_figure(kappa: Kappa = KAPPA_MIDPOINT, samples: Samples = 129) -> CircleFigure:
+    """The cubic approximation of the unit quarter circle and its radial error.
+
+    ``kappa`` in [0.5, 0.6]: the handle length of the cubic (1, 0), (1, kappa), (kappa, 1), (0, 1)
+    (tangent to the circle at both ends); ``samples``: 2..MAX_SAMPLES. Returns:
+
+    * ``"points"`` (4, 2); ``"curve"`` (samples, 2): B at evenly spaced t; ``"arc"`` (samples, 2):
+      the exact arc (cos, sin) at evenly spaced angles in [0, 90 deg];
+    * ``"ts"`` (samples,) and ``"error"`` (samples,): r(t) - 1 = |B(t)| - 1 there;
+    * ``"max_error"``, ``"min_error"``: the exact extremes of r(t) - 1 over [0, 1] (from the roots
+      of d|B|^2/dt, a degree-5 polynomial), ``"max_abs_error"`` the larger magnitude, and
+      ``"error_at_half"`` = r(1/2) - 1;
+    * ``"error_range"``: [-m, m] with m = 1.15 max(max_abs_error, 1e-5), a y range for the plot;
+    * ``"kappa_midpoint"`` = 4 (sqrt 2 - 1) / 3 (the midpoint on the circle, max error 2.7e-4,
+      all outward) and ``"kappa_minimax"`` ~ 0.551915 (the smallest max error, +-1.96e-4).
+
+    Examples
+    --------
+    >>> f = circle_figure(samples=3)
+    >>> round(f["kappa_midpoint"], 9), abs(f["error_at_half"]) < 1e-15, f"{f['max_error']:.4e}"
+    (0.55228475, True, '2.7253e-04')
+    >>> f = circle_figure(KAPPA_MINIMAX, samples=3)
+    >>> f"{f['max_error']:.4e}", f"{f['min_error']:.4e}"
+    ('1.9608e-04', '-1.9608e-04')
+    """
+    k, m = kappa, samples
+    pts = np.array([[1.0, 0.0], [1.0, k], [k, 1.0], [0.0, 1.0]])
+    ts = np.linspace(0.0, 1.0, m)
+    curve = _eval(pts, ts)
+    ang = ts * (0.5 * math.pi)
+    hi, lo = _radius_extremes(pts)
+    top = max(abs(hi), abs(lo))
+    half = float(np.hypot(*_eval(pts, np.array([0.5]))[0])) - 1.0
+    bound = 1.15 * max(top, 1e-5)
+    return {
+        "points": pts,
+        "curve": curve,
+        "arc": np.stack([np.cos(ang), np.sin(ang)], axis=1),
+        "ts": ts,
+        "error": np.hypot(curve[:, 0], curve[:, 1]) - 1.0,
+        "max_error": hi,
+        "min_error": lo,
+        "max_abs_error": top,
+        "error_at_half": half,
+        "error_range": np.array([-bound, bound]),
+        "kappa_midpoint": KAPPA_MIDPOINT,
+        "kappa_minimax": KAPPA_MINIMAX,
     }
