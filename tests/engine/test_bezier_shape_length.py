@@ -494,6 +494,9 @@ def test_circle_figure_samples_and_extremes(k):
     assert f["max_error"] == pytest.approx(e.max(), abs=1e-10) and f["min_error"] == pytest.approx(e.min(), abs=1e-10)
     lo, hi = f["error_range"]
     assert lo == -hi and hi >= f["max_abs_error"]
+    np.testing.assert_allclose(f["error_e4"], 1e4 * f["error"], rtol=1e-15, atol=0)
+    np.testing.assert_allclose(f["range_e4"], 1e4 * f["error_range"], rtol=1e-15, atol=0)
+    np.testing.assert_allclose(f["extremes_e4"], 1e4 * np.array([f["max_abs_error"], f["max_error"], f["min_error"], f["error_at_half"]]), rtol=1e-15, atol=0)
 
 
 @pytest.mark.parametrize(("args", "message"), [((0.4,), "kappa: must be in [0.5, 0.6]"), ((float("nan"),), "kappa: "), ((0.55, 1), "samples: must be in [2, 4096]")])

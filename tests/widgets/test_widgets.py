@@ -96,6 +96,26 @@ def test_bezier_fallback_draws_the_toggles_when_on(lang, tmp_path):
     assert "(0.930, 0.000)" in out
 
 
+@pytest.mark.parametrize("lang", ["zh", "en"])
+def test_join_fallback_draws_the_linked_plots(lang, tmp_path):
+    ctx = hooks.FallbackContext("bezier-join", {}, lang, _Page(), tmp_path)
+    out = hooks._fallback("bezier-join").render(ctx)
+    assert out.count('<svg class="cj-static-plot"') == 2
+    assert 'class="cj-series cj-bj-speed"' in out and 'class="cj-series cj-bj-direction"' in out
+    # The legends print the marker at the join: u = 0.5, the leaving speed 0.9 and direction 0
+    # (tests/engine/test_bezier_shape_length.py::test_join_plots_show_the_chapter_cases).
+    assert re.findall(r"<b>([-0-9.]+)</b>", out) == ["0.50", "0.90", "0.50", "0.00"]
+
+
+@pytest.mark.parametrize("lang", ["zh", "en"])
+def test_circle_fallback_prints_the_engine_errors(lang, tmp_path):
+    ctx = hooks.FallbackContext("bezier-circle", {}, lang, _Page(), tmp_path)
+    out = hooks._fallback("bezier-circle").render(ctx)
+    f = bezier.circle_figure(kappa=ctx.state["kappa"], samples=ctx.spec["view"]["samples"])
+    assert f"= {f['extremes_e4'][0]:.3f} × 10⁻⁴" in out and f["max_abs_error"] == pytest.approx(2.725e-4, abs=1e-7)
+    assert out.count('<svg class="cj-static-plot"') == 1 and out.count('class="cj-ctrl"') == 4
+
+
 def test_palette_rules_set_custom_properties_only():
     # A dark-mode rule that sets fill or stroke on an element is how the control polygon got
     # painted over: stroke on the level dots (no width: 1 user unit) and fill on polylines.

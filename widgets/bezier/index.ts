@@ -8,6 +8,7 @@ import { loadSpec, type PointsField } from "../kit/spec";
 import { pointsAttr } from "../kit/svg2d";
 import { defineWidget } from "../kit/widget";
 import { call, type NDArray } from "../runtime/engine";
+import type { BezierFigure } from "../runtime/engine-api";
 import specJson from "./spec.json";
 import strings from "./strings.json";
 
@@ -16,25 +17,7 @@ const view = specJson.view;
 const points = spec.fields.points as PointsField;
 
 type State = { points: number[][]; t: number; basis: boolean; hull: boolean; halves: boolean; hodograph: boolean };
-interface Answer {
-  degree: number;
-  levels: NDArray[];
-  point: NDArray;
-  curve: NDArray;
-  trace: NDArray;
-  basis_ts: NDArray;
-  basis: NDArray;
-  basis_at_t: NDArray;
-  tangent: NDArray;
-  hull: NDArray;
-  left: NDArray;
-  right: NDArray;
-  hodograph: NDArray;
-  hodograph_scale: number;
-  hodograph_polygon: NDArray;
-  hodograph_curve: NDArray;
-  hodograph_point: NDArray;
-}
+type Answer = BezierFigure;
 
 /** The k rows of a (k, m) engine array (C order). */
 const rows = (a: NDArray, k: number) => Array.from({ length: k }, (_, i) => a.subarray((i * a.length) / k, ((i + 1) * a.length) / k));
@@ -48,7 +31,7 @@ const beyond = (p: number[][]) => {
 export default defineWidget<State, Answer>({
   spec,
   strings,
-  compute: (s) => call("bezier.figure", { points: s.points, t: s.t, samples: view.samples }) as Promise<unknown> as Promise<Answer>,
+  compute: (s) => call("bezier.figure", { points: s.points, t: s.t, samples: view.samples }),
   build(k) {
     const set = k.state.set;
     k.slider("t");

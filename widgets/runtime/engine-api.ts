@@ -101,6 +101,9 @@ export interface BezierCircleFigure {
   max_abs_error: number;
   error_at_half: number;
   error_range: NDArray;
+  error_e4: NDArray;
+  range_e4: NDArray;
+  extremes_e4: NDArray;
   kappa_midpoint: number;
   kappa_minimax: number;
 }

@@ -1346,6 +1346,9 @@ class CircleFigure(TypedDict):
     max_abs_error: float
     error_at_half: float
     error_range: NDArray
+    error_e4: NDArray
+    range_e4: NDArray
+    extremes_e4: NDArray
     kappa_midpoint: float
     kappa_minimax: float
 
@@ -1379,6 +1382,9 @@ def circle_figure(kappa: Kappa = KAPPA_MIDPOINT, samples: Samples = 129) -> Circ
       of d|B|^2/dt, a degree-5 polynomial), ``"max_abs_error"`` the larger magnitude, and
       ``"error_at_half"`` = r(1/2) - 1;
     * ``"error_range"``: [-m, m] with m = 1.15 max(max_abs_error, 1e-5), a y range for the plot;
+    * the same in units of 1e-4 (the figure's display unit): ``"error_e4"`` (samples,),
+      ``"range_e4"`` (2,) and ``"extremes_e4"`` = [max_abs_error, max_error, min_error,
+      error_at_half] x 1e4;
     * ``"kappa_midpoint"`` = 4 (sqrt 2 - 1) / 3 (the midpoint on the circle, max error 2.7e-4,
       all outward) and ``"kappa_minimax"`` ~ 0.551915 (the smallest max error, +-1.96e-4).
 
@@ -1411,6 +1417,9 @@ def circle_figure(kappa: Kappa = KAPPA_MIDPOINT, samples: Samples = 129) -> Circ
         "max_abs_error": top,
         "error_at_half": half,
         "error_range": np.array([-bound, bound]),
+        "error_e4": 1e4 * (np.hypot(curve[:, 0], curve[:, 1]) - 1.0),
+        "range_e4": np.array([-1e4 * bound, 1e4 * bound]),
+        "extremes_e4": 1e4 * np.array([top, hi, lo, half]),
         "kappa_midpoint": KAPPA_MIDPOINT,
         "kappa_minimax": KAPPA_MINIMAX,
     }
