@@ -34,7 +34,7 @@ test("/bezier/ prints its figures' current state without controls", async ({ pag
   await allDrawn(page);
   const root = page.locator("[data-widget=bezier]").nth(1);
   await root.locator("input[type=range]").fill("0.25"); // the current state, not the default
-  await expect(root).toHaveAttribute("data-state", /~0.25~1$/);
+  await expect(root).toHaveAttribute("data-state", /~0.25~1~0~0~0$/); // t, basis, then the hull, halves and hodograph toggles (off)
   await page.emulateMedia({ media: "print" });
   const roots = page.locator("[data-widget]");
   for (let i = 0; i < (await roots.count()); i++) {
