@@ -4,7 +4,7 @@
 // good state kept; goldens (light and dark, desktop and phone, zh; en desktop light; static
 // fallback), shot alone as bezier-deep.spec.ts shoots its figures.
 import { expect, test, type Locator, type Page } from "@playwright/test";
-import { allDrawn, allReady, alone, GOLDEN_DEVICES, settled, settledUrl } from "./helpers";
+import { allReady, settled, settledUrl } from "./helpers";
 
 const fig = (page: Page) => page.locator('[data-widget="bezier-circle"]').first();
 const values = async (root: Locator) => JSON.parse((await root.locator(".cj-summary").getAttribute("data-values")) ?? "null");
@@ -61,31 +61,3 @@ test("κ: default midpoint on the circle, the minimax preset, keyboard, deep lin
   await fig(page).getByRole("button", { name: /中点落在圆上/ }).click();
   await expect.poll(async () => (await values(fig(page))).kappa).toBe(v.kappa_midpoint);
 });
-
-// --- goldens -----------------------------------------------------------------------------------
-for (const [device, options] of Object.entries(GOLDEN_DEVICES)) {
-  for (const scheme of ["light", "dark"] as const) {
-    test.describe(`goldens ${device}, ${scheme}`, () => {
-      test.use({ ...options, colorScheme: scheme });
-      for (const [lang, path] of Object.entries({ zh: "bezier/", en: "en/bezier/" })) {
-        if (lang === "en" && (device !== "desktop" || scheme !== "light")) continue;
-        test(`the quarter-circle figure of /${path}`, async ({ page }) => {
-          await page.goto(path);
-          await allDrawn(page);
-          await alone(page, "bezier-circle");
-          await expect(fig(page)).toHaveScreenshot(`bezier-circle-${lang}-${device}-${scheme}.png`);
-        });
-      }
-    });
-  }
-  test.describe(`goldens ${device}, without JavaScript`, () => {
-    test.use({ ...options, isMobile: false, javaScriptEnabled: false });
-    test("static quarter-circle fallback of /bezier/", async ({ page }) => {
-      await page.goto("bezier/");
-      await page.evaluate(() => document.fonts.ready.then(() => undefined));
-      await alone(page, "bezier-circle");
-      await expect(fig(page).locator(".cj-fallback")).toBeVisible();
-      await expect(fig(page)).toHaveScreenshot(`bezier-circle-zh-${device}-fallback.png`);
-    });
-  });
-}

@@ -170,7 +170,8 @@ test("curve shape: the default loop, its numbers, and a broken link", async ({ p
 });
 
 // --- goldens -----------------------------------------------------------------------------------
-const FIGURES = ["bezier-join", "bezier-speed", "bezier-shape"];
+// bezier-circle (the quarter circle, tested in bezier-circle.spec.ts) is shot here with the others.
+const FIGURES = ["bezier-join", "bezier-speed", "bezier-shape", "bezier-circle"];
 // Each figure is shot alone (helpers.ts alone(), as visual.spec.ts shoots the Bezier figures).
 for (const [device, options] of Object.entries(GOLDEN_DEVICES)) {
   for (const scheme of ["light", "dark"] as const) {
