@@ -100,6 +100,25 @@ export interface AxisAngleRodriguesDecomposition {
   v_rot: NDArray;
 }
 
+/** What :func:`circle_figure` returns (see there). (casteljau.curves.bezier.CircleFigure) */
+export interface BezierCircleFigure {
+  points: NDArray;
+  curve: NDArray;
+  arc: NDArray;
+  ts: NDArray;
+  error: NDArray;
+  max_error: number;
+  min_error: number;
+  max_abs_error: number;
+  error_at_half: number;
+  error_range: NDArray;
+  error_e4: NDArray;
+  range_e4: NDArray;
+  extremes_e4: NDArray;
+  kappa_midpoint: number;
+  kappa_minimax: number;
+}
+
 /** What :func:`cubic_shape` returns (see there). (casteljau.curves.bezier.CubicShape) */
 export interface BezierCubicShape {
   kind: string;
@@ -121,6 +140,14 @@ export interface BezierFigure {
   basis: NDArray;
   basis_at_t: NDArray;
   bbox: NDArray;
+  hull: NDArray;
+  left: NDArray;
+  right: NDArray;
+  hodograph: NDArray;
+  hodograph_scale: number;
+  hodograph_polygon: NDArray;
+  hodograph_curve: NDArray;
+  hodograph_point: NDArray;
 }
 
 /** What :func:`flatten` returns (see there). (casteljau.curves.bezier.Flattening) */
@@ -145,6 +172,13 @@ export interface BezierJoinFigure {
   g1: boolean;
   c1: boolean;
   zero_handle: boolean;
+  u: NDArray;
+  u_fraction: NDArray;
+  speed: NDArray;
+  direction_deg: NDArray;
+  speed_range: NDArray;
+  direction_range: NDArray;
+  joint: number;
 }
 
 /** What :func:`shape_figure` returns (see there). (casteljau.curves.bezier.ShapeFigure) */
@@ -1514,6 +1548,11 @@ export interface EngineCalls {
   "bezier.join_figure": {
     args: { points: number[][]; intervals?: number[]; samples?: number };
     result: BezierJoinFigure;
+  };
+  /** casteljau.curves.bezier:circle_figure(kappa?, samples?) */
+  "bezier.circle_figure": {
+    args: { kappa?: number; samples?: number };
+    result: BezierCircleFigure;
   };
   /** casteljau.modeling.mesh:figure(x_size, y_size, amplitude?, height?, winding?, normals?, uv_division?, normal_length?) */
   "mesh.figure": {
