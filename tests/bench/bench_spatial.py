@@ -1,6 +1,7 @@
 """Benchmark of the spatial structures: BVH rays vs trimesh (rtree) and embree, builds, octree updates.
 
-Run: ``PYTHONPATH=engine/src .venv/bin/python tests/bench/bench_spatial.py``
+Run: ``PYTHONPATH=engine/src .venv/bin/python tests/bench/bench_spatial.py`` (add ``dynamic`` for the
+dynamic-scene section alone, which writes ``widgets/dynbench/cpython.json``)
 
 Same data for every contender: trimesh's icosphere(subdivisions=5) (20,480
 triangles), 1e5 camera rays (a 400 x 250 pinhole image, eye 2.7 from the unit sphere) and 1e4 random rays
@@ -13,12 +14,17 @@ comparable because its cost is per ray. Best of a few repeats
 # ruff: noqa: B023  (the timed lambdas run inside their loop iteration)
 from __future__ import annotations
 
+import datetime
+import json
+import os
+import platform
 import time
+from pathlib import Path
 
 import numpy as np
-from casteljau.spatial import bvh
-from casteljau.spatial import geometry as g
-from casteljau.spatial import octree as oc
+from casteljau.spatial import bvh, dynamic
+
+CPYTHON_JSON = Path(__file__).resolve().parents[2] / "widgets" / "dynbench" / "cpython.json"
 
 
 def best(fn, repeat=3):
@@ -110,86 +116,50 @@ def build_section():
             )
 
 
-def dynamic_section(n=10_000, frames=10):
-    print(f"\nDynamic scene: {n} moving boxes, {frames} frames (world [0,1]^3, max depth 6)")
-    rng = np.random.default_rng(2)
-    c = rng.uniform(0.05, 0.95, (n, 3))
-    h = rng.uniform(0.002, 0.01, (n, 1)) * np.ones((1, 3))
-    v = rng.normal(scale=0.01, size=(n, 3))
-    w = np.array([[0.0] * 3, [1.0] * 3])
+def dynamic_section(sizes=(500, 2_000, 10_000), frames=10, seed=2, rays=1_000, out=CPYTHON_JSON):
+    """casteljau.spatial.dynamic (the kernel the dynbench figure runs live) for each size; writes ``out``.
 
-    def boxes_at(cc):
-        return np.stack([cc - h, cc + h], axis=1)
-
-    path = []
-    cc = c.copy()
-    for _ in range(frames):
-        cc = cc + v
-        bounce = (cc - h < 0) | (cc + h > 1)
-        v = np.where(bounce, -v, v)
-        cc = np.clip(cc, h, 1 - h)
-        path.append(boxes_at(cc))
-    ids = np.arange(n)
-    print("  per frame: update time, full-rebuild time, nodes searched per object, objects whose depth / node")
-    print("  changed, node splits + merges, objects relocated by them")
-    print(
-        f"  {'structure':<26s} {'update/frame':>13s} {'rebuild':>10s} {'search':>8s} {'depth chg':>9s} "
-        f"{'split+merge':>11s} {'relocated':>9s} {'node chg':>8s}"
-    )
-    results = {}
-    for label, kw in (
-        ("strict octree (cap 8)", {"loose": False, "capacity": 8}),
-        ("loose octree (k = 2)", {"loose": True, "k": 2.0}),
-    ):
-        tree = oc.build(boxes_at(c), world=w, max_depth=6, **kw)
-        tot = {"search": 0, "depth": 0, "sm": 0, "rel": 0, "node": 0}
-        t0 = time.perf_counter()
-        for b in path:
-            tree, s = oc.move(tree, ids, b)
-            tot["search"] += s.search_visits
-            tot["depth"] += s.depth_changes
-            tot["sm"] += s.splits + s.merges
-            tot["rel"] += s.relocated
-            tot["node"] += s.node_changes
-        per = (time.perf_counter() - t0) / frames
-        t_build, _ = best(lambda: oc.build(path[-1], world=w, max_depth=6, **kw), repeat=2)
+    The JSON records the machine, the versions and the date; the figure shows its times beside the
+    browser's. Counts are exact (the browser's must equal them for the same seed); times are not.
+    """
+    print(f"\nDynamic scene (casteljau.spatial.dynamic): {frames} frames, seed {seed}, {rays} rays on the final frame")
+    print("  per frame: update time; one full rebuild; totals over the frames: nodes searched, depth changes,")
+    print("  splits + merges, objects relocated by them; queries on the final frame: ray work (nodes + boxes), cull tests")
+    runs = {}
+    for n in sizes:
         print(
-            f"  {label:<26s} {per * 1e3:10.1f} ms {t_build * 1e3:7.1f} ms {tot['search'] / frames / n:8.2f} "
-            f"{tot['depth'] / frames:9.0f} {tot['sm'] / frames:11.0f} {tot['rel'] / frames:9.0f} {tot['node'] / frames:8.0f}"
+            f"  n = {n}\n  {'structure':<10s} {'update/frame':>13s} {'rebuild':>10s} {'search':>8s} {'depth chg':>9s} "
+            f"{'split+merge':>11s} {'relocated':>9s} {'SAH':>7s} {'rays':>9s} {'work/ray':>9s} {'cull tests':>10s}"
         )
-        results[label] = tree
-    tree = bvh.build(boxes=boxes_at(c))
-    t0 = time.perf_counter()
-    for b in path:
-        tree = bvh.refit(tree, boxes=b)
-    per = (time.perf_counter() - t0) / frames
-    t_build, fresh = best(lambda: bvh.build(boxes=path[-1]), repeat=2)
-    print(
-        f"  {'BVH sah refit':<26s} {per * 1e3:10.1f} ms {t_build * 1e3:7.1f} ms   (SAH cost after {frames} "
-        f"frames: refit {bvh.sah_cost(tree):.1f} vs rebuild {bvh.sah_cost(fresh):.1f})"
-    )
-    results["BVH refit"] = tree
-    results["BVH rebuilt"] = fresh
-    print("\n  Queries on the final frame (1e4 random rays, closest box; one 60-degree frustum):")
-    o = rng.uniform(0, 1, (10_000, 3))
-    d = rng.normal(size=(10_000, 3))
-    planes = g.perspective_frustum([0.5, -0.6, 0.5], [0.5, 0.5, 0.5], fovy=1.05, near=0.05, far=1.5)
-    ref = g.brute_force_cull(path[-1][:, 0], path[-1][:, 1], planes)
-    for label, tree in results.items():
-        mod = bvh if label.startswith("BVH") else oc
-        t_r, res = best(lambda: mod.intersect(tree, o, d), repeat=2)
-        t_c, cu = best(lambda: mod.cull(tree, planes), repeat=2)
-        assert np.array_equal(cu.visible, ref)
-        sr, sc = res.stats, cu.stats
-        print(
-            f"  {label:<24s} rays {t_r * 1e3:7.1f} ms ({(sr.nodes_visited + sr.primitive_tests) / 1e4:6.1f} "
-            f"work/ray)   cull {t_c * 1e3:6.1f} ms ({sc.bounds_tests + sc.primitive_tests} tests, brute "
-            f"force {n})"
-        )
+        rows = dynamic.run(n, frames, seed, rays)
+        for m in rows:
+            print(
+                f"  {m['structure']:<10s} {m['update_ms']:10.2f} ms {m['rebuild_ms']:7.2f} ms {m['search_visits']:8d} "
+                f"{m['depth_changes']:9d} {m['splits_merges']:11d} {m['relocated']:9d} {m['sah_cost']:7.1f} "
+                f"{m['ray_ms']:6.1f} ms {m['ray_work'] / rays:9.1f} {m['cull_tests']:10d}"
+            )
+        runs[str(n)] = rows
+    record = {
+        "written_by": "tests/bench/bench_spatial.py (npm run bench)",
+        "date": datetime.datetime.now(datetime.UTC).strftime("%Y-%m-%d %H:%M UTC"),
+        "machine": {
+            "platform": platform.platform(), "processor": platform.processor() or platform.machine(),
+            "cpus": os.cpu_count(), "python": platform.python_version(), "numpy": np.__version__,
+        },
+        "frames": frames, "seed": seed, "rays": rays, "runs": runs,
+    }
+    out.write_text(json.dumps(record, indent=1) + "\n")
+    print(f"  wrote {out}")
 
 
 def main():
+    import sys
+
     t0 = time.perf_counter()
+    if sys.argv[1:] == ["dynamic"]:  # only the dynamic scene (regenerates widgets/dynbench/cpython.json)
+        dynamic_section()
+        print(f"total {time.perf_counter() - t0:.1f} s")
+        return
     summary = rays_section()
     build_section()
     dynamic_section()

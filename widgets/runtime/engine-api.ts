@@ -431,6 +431,45 @@ export interface DualquatSkinningVolumes {
   dlb_ratio: NDArray;
 }
 
+export interface DynamicComparison {
+  ratio: NDArray;
+  bars: NDArray;
+}
+
+export interface DynamicMeasurement {
+  structure: string;
+  n: number;
+  frames: number;
+  seed: number;
+  rays: number;
+  update_ms: number;
+  rebuild_ms: number;
+  ray_ms: number;
+  cull_ms: number;
+  search_visits: number;
+  depth_changes: number;
+  splits_merges: number;
+  relocated: number;
+  node_changes: number;
+  sah_cost: number;
+  n_nodes: number;
+  ray_work: number;
+  ray_hits: number;
+  cull_tests: number;
+  visible: number;
+}
+
+export interface DynamicPlan {
+  n: number;
+  frames: number;
+  seed: number;
+  rays: number;
+  structures: string[];
+  mean_half: number;
+  mean_speed: number;
+  leaving: number;
+}
+
 export interface EulerConventions {
   all: string[];
   intrinsic: string[];
@@ -2051,6 +2090,21 @@ export interface EngineCalls {
     args: { n: number; seed?: number; decimals?: number };
     result: NDArray;
   };
+  /** casteljau.spatial.dynamic:plan(n?, frames?, seed?, rays?) */
+  "dynamic.plan": {
+    args: { n?: number; frames?: number; seed?: number; rays?: number };
+    result: DynamicPlan;
+  };
+  /** casteljau.spatial.dynamic:measure(structure, n?, frames?, seed?, rays?) */
+  "dynamic.measure": {
+    args: { structure: "strict" | "loose" | "refit" | "rebuild"; n?: number; frames?: number; seed?: number; rays?: number };
+    result: DynamicMeasurement;
+  };
+  /** casteljau.spatial.dynamic:compare(live, reference) */
+  "dynamic.compare": {
+    args: { live: number[][]; reference: number[][] };
+    result: DynamicComparison;
+  };
   /** casteljau.spatial.geometry:frustum_planes(matrix) */
   "geometry.frustum_planes": {
     args: { matrix: number[][] };
@@ -2209,4 +2263,5 @@ export type EngineFn = keyof EngineCalls;
 export const DEFAULT_DEADLINE_MS = 6000;
 /** Longer waits for the entries marked casteljau.api.heavy. */
 export const DEADLINES_MS: Partial<Record<EngineFn, number>> = {
+  "dynamic.measure": 30000,
 };
