@@ -136,7 +136,7 @@ def dynamic_section(sizes=(500, 2_000, 10_000), frames=10, seed=2, rays=1_000, o
             print(
                 f"  {m['structure']:<10s} {m['update_ms']:10.2f} ms {m['rebuild_ms']:7.2f} ms {m['search_visits']:8d} "
                 f"{m['depth_changes']:9d} {m['splits_merges']:11d} {m['relocated']:9d} {m['sah_cost']:7.1f} "
-                f"{m['ray_ms']:6.1f} ms {m['ray_work'] / rays:9.1f} {m['cull_tests']:10d}"
+                f"{m['ray_ms']:6.1f} ms {m['work_per_ray']:9.1f} {m['cull_tests']:10d}"
             )
         runs[str(n)] = rows
     record = {

@@ -177,7 +177,7 @@ for (const [device, options] of Object.entries(GOLDEN_DEVICES)) {
         if (lang === "en" && (device !== "desktop" || scheme !== "light")) continue;
         test(`live figure of /${path}`, async ({ page }) => {
           await page.goto(path);
-          expect(await allDrawn(page)).toBe(4); // the BVH, quadtree, BSP and scene-graph figures
+          expect(await allDrawn(page)).toBe(5); // the BVH, quadtree, BSP, scene-graph and BVH-or-octree figures
           await alone(page, "bvh2d");
           await expect(fig(page)).toHaveScreenshot(`spatial-${lang}-bvh2d-${device}-${scheme}.png`);
         });

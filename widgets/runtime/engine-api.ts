@@ -454,6 +454,7 @@ export interface DynamicMeasurement {
   sah_cost: number;
   n_nodes: number;
   ray_work: number;
+  work_per_ray: number;
   ray_hits: number;
   cull_tests: number;
   visible: number;

@@ -142,6 +142,7 @@ class Measurement(TypedDict):
     sah_cost: float  #: BVHs: SAH cost on the final frame (octrees: 0)
     n_nodes: int  #: nodes of the final structure
     ray_work: int  #: nodes visited plus boxes tested, over all rays
+    work_per_ray: float  #: ray_work / rays (brute force: n)
     ray_hits: int  #: rays that hit a box
     cull_tests: int  #: bounds tests plus box tests of the cull
     visible: int  #: boxes the cull keeps
@@ -159,7 +160,8 @@ def _queries(intersect: Any, cull: Any, o: NDArray, d: NDArray) -> dict[str, Any
     sr, sc = hits.stats, cu.stats
     return {
         "ray_ms": ray_t * 1e3, "cull_ms": cull_t * 1e3,
-        "ray_work": int(sr.nodes_visited + sr.primitive_tests), "ray_hits": int(np.count_nonzero(hits.hit)),
+        "ray_work": int(sr.nodes_visited + sr.primitive_tests), "work_per_ray": float(sr.nodes_visited + sr.primitive_tests) / o.shape[0],
+        "ray_hits": int(np.count_nonzero(hits.hit)),
         "cull_tests": int(sc.bounds_tests + sc.primitive_tests), "visible": int(np.size(cu.visible)),
     }
 
