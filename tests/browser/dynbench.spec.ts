@@ -41,24 +41,29 @@ test("a run on 500 objects: counts equal the engine's and CPython's, no long tas
     const long: number[][] = [];
     const work: number[][] = [];
     const fig = document.querySelector('[data-widget="dynbench"]')!;
+    const since = performance.now();
     const end = () => {
-      if (fig.getAttribute("data-run") !== "done" || work.length < 6) return;
+      const run = fig.getAttribute("data-run");
+      if (run !== "stopped" && run !== "done") return; // stopped: an engine error, reported below
+      // The figure's measures from the performance timeline (the observer may start after the click's).
+      work.splice(0, work.length, ...performance.getEntriesByName("dynbench:work").filter((e) => e.startTime >= since).map((e) => [e.startTime, e.duration]));
       obs.disconnect();
       resolve({ long, work });
     };
     const obs = new PerformanceObserver((list) => {
       for (const e of list.getEntries()) {
         if (e.entryType === "longtask") long.push([e.startTime, e.duration]);
-        else if (e.name === "dynbench:work") work.push([e.startTime, e.duration]);
       }
       end();
     });
-    obs.observe({ entryTypes: ["longtask", "measure"] });
+    obs.observe({ entryTypes: ["longtask", "measure"] }); // a measure wakes end() when the run is over
   }));
   await page.keyboard.press("Enter");
   const { long, work } = await watched;
-  // The figure's work: the click, four answers and the end of the run, none of it a long task.
-  expect(work.length).toBe(6);
+  await expect(root.locator(".cj-error")).toBeEmpty();
+  await expect(root).toHaveAttribute("data-run", "done");
+  // The figure's work: (the click,) four answers and the end of the run, none of it a long task.
+  expect(work.length).toBeGreaterThanOrEqual(5);
   // Every long task is logged (the machine is shared: most are not the figure's), then judged.
   console.log(`dynbench run: figure work ${work.map(([, d]) => d.toFixed(1)).join(", ")} ms (layout included); long tasks ${JSON.stringify(long.map(([, d]) => Math.round(d)))}`);
   const overlapping = long.filter(([s, d]) => work.some(([ws, wd]) => s < ws + wd && ws < s + d));
