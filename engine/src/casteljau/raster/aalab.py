@@ -469,15 +469,16 @@ class Motion(TypedDict):
 
 
 def axis_top(values: Any) -> float:
-    """The smallest of 1, 2, 5 x 10^k at or above the largest of ``values`` (at least 0.001):
-    the top of a plot's y axis from 0.
+    """The smallest of 1, 2, 5 x 10^k at or above the largest of ``values`` (at least 0.01, so a
+    series of zeros, a still scene's flicker, gets the ticks 0, 0.005, 0.01): the top of a plot's
+    y axis from 0.
 
     Examples
     --------
     >>> axis_top([0.0, 0.0097]), axis_top([0.185, 0.05]), axis_top([0.0]), axis_top([0.02])
-    (0.01, 0.2, 0.001, 0.02)
+    (0.01, 0.2, 0.01, 0.02)
     """
-    top = max(float(np.max(values)), 1e-3)
+    top = max(float(np.max(values)), 1e-2)
     k = int(np.floor(np.log10(top)))
     for m in (1, 2, 5, 10):
         cand = float(f"{m}e{k}")
