@@ -113,6 +113,7 @@ def test_chapter_temporal_numbers():
     assert flick == {"none": 0.0094, "msaa4": 0.0079, "taa": 0.0056, "txaa4": 0.0043}
 
 
+@pytest.mark.build  # reads widgets/aalab/spec.json (not mounted in Pyodide)
 def test_figure_motion_size_is_the_prose_size():
     import json
     from pathlib import Path

@@ -322,6 +322,7 @@ def test_figure_hull_halves_and_hodograph(p, t):
 generic = st.floats(-1.0, 1.0, allow_nan=False, width=64)
 
 
+@pytest.mark.oracle
 @settings(max_examples=200)
 @given(hnp.arrays(np.float64, st.tuples(st.integers(3, 64), st.just(2)), elements=generic, unique=True))
 def test_hull_against_scipy(p):

@@ -436,6 +436,7 @@ def _dense_radial_error(kappa, n=400_001):
     return np.hypot(xy[:, 0], xy[:, 1]) - 1
 
 
+@pytest.mark.oracle  # sympy / scipy
 def test_circle_midpoint_kappa_puts_the_midpoint_on_the_circle():
     # sympy: B(1/2) = ((4 + 3k) / 8)(1, 1) has length 1 exactly when k = 4 (sqrt 2 - 1) / 3.
     import sympy as sp
@@ -453,6 +454,7 @@ def test_circle_midpoint_kappa_puts_the_midpoint_on_the_circle():
     assert f["max_error"] == pytest.approx(2.7253e-4, abs=5e-9)
 
 
+@pytest.mark.oracle  # sympy / scipy
 def test_circle_minimax_kappa_is_the_smallest_max_error():
     # scipy: minimize the largest |r(t) - 1| on a dense grid over kappa; the engine's constant
     # agrees, its error equioscillates (+e, -e), and it beats the midpoint choice.
