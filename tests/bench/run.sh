@@ -11,3 +11,5 @@ for b in tests/bench/bench_*.py; do
 done
 printf '\n\033[1m==> %s\033[0m\n' tests/bench/bench_site.mjs
 node tests/bench/bench_site.mjs
+printf '\n\033[1m==> %s\033[0m\n' tests/bench/bench_figures.mjs
+node tests/bench/bench_figures.mjs

@@ -1,5 +1,6 @@
-// Input-to-DOM latency of the rotation chapters' figures, and where the time goes (prints, asserts
-// nothing about time). Run: node tests/bench/bench_rotation_figures.mjs  (after the site build;
+// Input-to-DOM latency of the book's figures (the rotation chapters', then the Bezier, mesh,
+// spatial and anti-aliasing chapters'; CHAPTERS=rotation for the first list only), and where the time goes (prints, asserts
+// nothing about time). Run: node tests/bench/bench_figures.mjs  (after the site build;
 // Debian chromium). For each figure it presses a key on one of its controls STEPS times, waiting
 // for each answer, and prints medians (ms) of:
 // * drawn: input event -> answer in the DOM (window.casteljau.metrics.drawn, the kit's own metric);
@@ -33,6 +34,22 @@ const FIGURES = [
   { path: "en/interpolation/", id: "slerp3d", control: ["slider", "q₁ angle (degrees)"] },
   { path: "en/squad/", id: "keyframes", control: ["slider", "Animation progress"] },
   { path: "en/dual-quaternion/", id: "skinning", control: ["slider", "Twist of the second bone (degrees)"] },
+  // the other chapters' figures (CHAPTERS=rotation limits the run to the list above)
+  ...(process.env.CHAPTERS === "rotation" ? [] : [
+    { path: "en/bezier/", id: "bezier", control: ["slider", "Parameter t"] },
+    { path: "en/bezier/", id: "bezier-join", control: ["slider", "Parameter interval of the second piece, h₁ (h₀ = 1)"] },
+    { path: "en/bezier/", id: "bezier-speed", control: ["slider", "Fraction of the length travelled, u"] },
+    { path: "en/bezier/", id: "bezier-circle", control: ["slider", "Handle length κ"] },
+    { path: "en/mesh/", id: "meshindex", control: ["slider", "Step"] },
+    { path: "en/mesh/", id: "mesh", control: ["slider", "Height amplitude"] },
+    { path: "en/mesh/", id: "seam", control: ["spinbutton", "Quads around"], keys: ["ArrowUp", "ArrowDown"] },
+    { path: "en/spatial/", id: "bvh2d", control: ["slider", "Show levels down to"] },
+    { path: "en/spatial/", id: "bvh3d", control: ["slider", "Depth of the boxes shown"] },
+    { path: "en/spatial/", id: "quadtree", control: ["slider", "Looseness k"] },
+    { path: "en/spatial/", id: "bsp", control: ["slider", "Fragments painted"] },
+    { path: "en/spatial/", id: "scenegraph", control: ["slider", "Time (days)"] },
+    { path: "en/antialiasing/", id: "aalab", control: ["spinbutton", "Loupe x"], keys: ["ArrowUp", "ArrowDown"] },
+  ]),
 ].filter((f) => !process.env.ONLY || process.env.ONLY.split(",").includes(f.id));
 const PORT = Number(process.env.BENCH_PORT ?? 8141);
 const median = (a) => (a.length ? [...a].sort((x, y) => x - y)[Math.floor(a.length / 2)] : NaN);
@@ -72,7 +89,8 @@ try {
     for (let i = 0; i < STEPS; i++) {
       const counts = await snap();
       const tex0 = await page.evaluate(() => window.__tex);
-      await page.keyboard.press(i % 2 ? "ArrowLeft" : "ArrowRight");
+      const [fwd, back] = f.keys ?? ["ArrowRight", "ArrowLeft"];
+      await page.keyboard.press(i % 2 ? back : fwd);
       await page.waitForFunction(([id, n]) => (window.casteljau.metrics.drawn[id] ?? []).length > n, [f.id, drawn0 + i], { timeout: 60_000 });
       const c = await page.evaluate((counts) => {
         const out = { python: 0, convert: 0, revive: 0, engine: 0, setup: 0, toWorker: 0, fromWorker: 0, fns: [] };
@@ -98,7 +116,7 @@ try {
   server.kill();
 }
 const load = execSync("uptime").toString().trim();
-console.log(`\nrotation figures, input-to-DOM (median of ${STEPS} key presses, ms); ${load}`);
+console.log(`\nfigures, input-to-DOM (median of ${STEPS} key presses, ms); ${load}`);
 console.log("figure        drawn  engine  python convert  revive   setup      to    from    draw   (tex)   other");
 for (const r of rows) {
   const other = r.drawn - r.engine - r.draw;
