@@ -90,8 +90,11 @@ test.describe("reduced motion", () => {
 test("deep links written before the kit open the same state, and round-trip unchanged", async ({ page }) => {
   test.slow(); // two page loads, each booting Python
   // The encoding of the pre-kit widgets/bezier.ts (main at 88d7622): points flat, t, basis 1/0,
-  // in this order, which the spec must keep.
-  expect(spec.url).toEqual(["points", "t", "basis"]);
+  // in this order, which the spec must keep; the fields added since (the hull, halves and
+  // hodograph toggles) follow and are optional in a link (urlRequired), off when absent.
+  expect(spec.url.slice(0, 3)).toEqual(["points", "t", "basis"]);
+  expect(spec.urlRequired).toBe(3);
+  const added = "~0".repeat(spec.url.length - 3); // the figure now writes them, off
   const old1 = "0.1,0.2,0.5,0.9,0.9,0.2~0.75~1";
   const old2 = "0.08,0.15,0.3,0.85,0.7,0.85,0.92,0.15,0.95,0.5~0.25~0";
   await page.goto(`bezier/?bezier=${old1}&bezier-2=${old2}`);
@@ -103,20 +106,20 @@ test("deep links written before the kit open the same state, and round-trip unch
   await expect(b.locator("input[type=range]")).toHaveValue("0.25");
   await expect(a.locator(".cj-plot")).toBeVisible(); // basis 1: the plot shows, though this figure's default hides it
   await expect(b.locator(".cj-plot")).toBeHidden();
-  await expect(a).toHaveAttribute("data-state", old1);
-  await expect(b).toHaveAttribute("data-state", old2);
+  await expect(a).toHaveAttribute("data-state", old1 + added);
+  await expect(b).toHaveAttribute("data-state", old2 + added);
   await expect(b.locator(".cj-degree")).toContainText("4");
-  expect(new URL(page.url()).searchParams.get("bezier")).toBe(old1);
+  await expect.poll(() => new URL(page.url()).searchParams.get("bezier")).toBe(old1 + added);
   // Change one figure; reload; both come back as they were.
   await a.locator(".cj-live .cj-handle").first().focus();
   await page.keyboard.press("ArrowUp");
-  const moved = "0.1,0.21,0.5,0.9,0.9,0.2~0.75~1";
+  const moved = "0.1,0.21,0.5,0.9,0.9,0.2~0.75~1" + added;
   await expect(a).toHaveAttribute("data-state", moved);
   const url = await settledUrl(page, "bezier");
   await page.goto(url);
   await allReady(page);
   await expect(fig(page, 0)).toHaveAttribute("data-state", moved);
-  await expect(fig(page, 1)).toHaveAttribute("data-state", old2);
+  await expect(fig(page, 1)).toHaveAttribute("data-state", old2 + added);
 });
 
 test("a deep link the engine refuses opens the default state and says why, without reloading", async ({ page }) => {
