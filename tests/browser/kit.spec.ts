@@ -132,7 +132,7 @@ test("a deep link the engine refuses opens the default state and says why, witho
   await expect(root.locator(".cj-error")).toContainText("默认状态");
   await expect(root.locator(".cj-error")).toContainText(await root.getAttribute("data-error") ?? "-");
   // The default state of this figure (the page's data-points, data-t, data-basis).
-  await expect(root).toHaveAttribute("data-state", "0.1,0.2,0.5,0.9,0.9,0.2~0.5~0");
+  await expect(root).toHaveAttribute("data-state", "0.1,0.2,0.5,0.9,0.9,0.2~0.5~0" + "~0".repeat(spec.url.length - 3)); // the toggles off
   expect(await handles(root)).toEqual([[0.1, 0.2], [0.5, 0.9], [0.9, 0.2]]);
   expect(new URL(page.url()).searchParams.has("bezier")).toBe(false);
   expect(await page.evaluate(() => performance.getEntriesByType("navigation").map((e) => (e as PerformanceNavigationTiming).type))).toEqual(["navigate"]);
